@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(herdsim VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Physics-based multi-robot shepherding simulator")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HERDSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(HERDSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HERDSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/herdsim.cmake)
+
+add_subdirectory(flockid)
+add_subdirectory(behaviors)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(HERDSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HERDSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

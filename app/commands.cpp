@@ -1,0 +1,11 @@
+#include "commands.hpp"
+
+namespace herdsim::app {
+
+// One line per subcommand, in the order `herdsim --help` lists them.
+void registerCommands(CLI::App& app, int& exit_code) {
+  (void)app;
+  (void)exit_code;
+}
+
+}  // namespace herdsim::app

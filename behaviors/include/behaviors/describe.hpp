@@ -1,0 +1,42 @@
+#pragma once
+// The vocabulary config structs use to describe their fields once, for every consumer:
+// the scenario loader (YAML -> struct, with range checks and file:line:col errors), the
+// `--set key.path=value` overrides, the sweep key-path check and scenarios/README.md.
+//
+// Every config struct has a member
+//   template <class V> void describe(V& v);
+// that calls, for each field, in file order:
+//   v.field("key", member, "unit", "doc"[, Limits{...}]);   // scalars, strings, Vec2, enums
+//   v.section("key", member, "doc");                          // nested struct with describe()
+//   v.list("key", member, "doc");                             // std::vector of structs / Vec2
+// Enums are described by an ADL-visible `choices(E)` returning std::span<const Choice<E>>.
+// Cross-field rules (e.g. "rectangle obstacles need size") live in a member
+//   void check(std::vector<std::string>& errors) const;   (optional; messages name the key)
+
+#include <limits>
+#include <span>
+#include <string_view>
+
+namespace behaviors {
+
+/// Inclusive/exclusive numeric bounds for a field.
+struct Limits {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+
+  static constexpr Limits positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static constexpr Limits nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static constexpr Limits unit() { return {0.0, 1.0, false, false}; }  ///< [0, 1]
+  static constexpr Limits range(double lo, double hi) { return {lo, hi, false, false}; }
+};
+
+/// One named value of an enum as written in scenario files.
+template <class E>
+struct Choice {
+  std::string_view name;
+  E value;
+};
+
+}  // namespace behaviors

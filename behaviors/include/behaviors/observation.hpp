@@ -1,0 +1,82 @@
+#pragma once
+// What a behaviour sees and what it returns: the contract between sim/ (which fills these
+// from Box2D every control tick) and behaviors/ (which never sees Box2D).
+
+#include <cstdint>
+#include <span>
+
+#include "flockid/types.hpp"
+
+namespace behaviors {
+
+using flockid::Vec2;
+
+/// Position and heading of a robot.
+struct Pose {
+  double x = 0.0;      ///< m
+  double y = 0.0;      ///< m
+  double theta = 0.0;  ///< rad, counter-clockwise from +x
+  Vec2 position() const { return {x, y}; }
+};
+
+/// Another robot as a sensor reports it.
+struct Seen {
+  std::int32_t id = 0;   ///< sheep index or shepherd index (by context)
+  Vec2 position;         ///< m, world frame (possibly noisy)
+  double distance = 0.0; ///< m, from the observing robot
+};
+
+/// One ranger scan. Ray i points at heading - fov/2 + fov*(i + 0.5)/n (robot frame),
+/// reading max_range when nothing is hit.
+struct RangerScan {
+  std::span<const double> ranges;  ///< m, one per ray
+  double fov = 0.0;                ///< rad
+  double max_range = 0.0;          ///< m
+  /// Angle of ray i relative to the heading, rad.
+  double rayAngle(std::size_t i) const {
+    return -fov / 2 + fov * (static_cast<double>(i) + 0.5) / static_cast<double>(ranges.size());
+  }
+};
+
+/// Goal region in world coordinates.
+struct GoalRegion {
+  bool circle = true;  ///< circle (radius) or axis-aligned rectangle (half_size)
+  Vec2 centre;         ///< m
+  double radius = 0.0; ///< m
+  Vec2 half_size;      ///< m
+  bool contains(Vec2 p) const {
+    const double dx = p.x - centre.x, dy = p.y - centre.y;
+    if (circle) return dx * dx + dy * dy <= radius * radius;
+    return dx >= -half_size.x && dx <= half_size.x && dy >= -half_size.y && dy <= half_size.y;
+  }
+};
+
+/// What a sheep senses in one control tick.
+struct SheepObservation {
+  std::int32_t id = 0;
+  Pose pose;
+  Vec2 velocity;                  ///< m/s, world frame
+  std::span<const Seen> sheep;    ///< other sheep, nearest first (see sim's neighbour sensor)
+  std::span<const Seen> shepherds;///< shepherds within the detection radius, nearest first
+  RangerScan ranger;
+  double time = 0.0;              ///< s, simulated
+};
+
+/// What a shepherd senses in one control tick (flocks come from the identify phase).
+struct ShepherdObservation {
+  std::int32_t id = 0;
+  Pose pose;
+  std::span<const Seen> sheep;     ///< sheep within the vision radius
+  std::span<const Seen> shepherds; ///< other shepherds within the vision radius
+  RangerScan ranger;
+  GoalRegion goal;
+  double time = 0.0;               ///< s, simulated
+};
+
+/// Differential-drive command: forward speed and turn rate, before saturation.
+struct DriveCommand {
+  double v = 0.0;      ///< m/s
+  double omega = 0.0;  ///< rad/s
+};
+
+}  // namespace behaviors

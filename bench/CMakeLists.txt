@@ -1,0 +1,1 @@
+# Google Benchmark programs; scripts/bench.sh runs them and writes bench/RESULTS.md.

@@ -1,0 +1,48 @@
+# Project-wide helpers: warnings, sanitizers, library and test targets.
+
+# Warnings on every herdsim target; -Werror comes from CMAKE_COMPILE_WARNING_AS_ERROR (CI sets it).
+add_library(herdsim_warnings INTERFACE)
+target_compile_options(herdsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+add_library(herdsim_sanitize INTERFACE)
+if(HERDSIM_SANITIZE)
+  target_compile_options(herdsim_sanitize INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(herdsim_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
+
+# herdsim_add_library(NAME SOURCES... [DEPS ...] [PRIVATE_DEPS ...])
+# One library per folder; public headers in include/<NAME>/.
+function(herdsim_add_library name)
+  cmake_parse_arguments(arg "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} STATIC ${arg_SOURCES})
+  add_library(herdsim::${name} ALIAS ${name})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC ${arg_DEPS} herdsim_sanitize
+                                PRIVATE ${arg_PRIVATE_DEPS} herdsim_warnings)
+endfunction()
+
+# herdsim_add_test(NAME SOURCES... [DEPS ...]): one GoogleTest executable registered with ctest.
+function(herdsim_add_test name)
+  cmake_parse_arguments(arg "" "" "SOURCES;DEPS" ${ARGN})
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_DEPS} GTest::gtest GTest::gtest_main
+                                        herdsim_warnings herdsim_sanitize)
+  target_compile_definitions(${name} PRIVATE
+    HERDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HERDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "HERDSIM_BIN=$<TARGET_FILE:herdsim>")
+endfunction()
+
+# herdsim_add_bench(NAME SOURCES... [DEPS ...]): one Google Benchmark executable.
+function(herdsim_add_bench name)
+  cmake_parse_arguments(arg "" "" "SOURCES;DEPS" ${ARGN})
+  find_package(benchmark REQUIRED)
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_DEPS} benchmark::benchmark
+                                        herdsim_warnings herdsim_sanitize)
+endfunction()

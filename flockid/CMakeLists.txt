@@ -1,0 +1,5 @@
+# flockid: the flock-identification core. Standard library only.
+herdsim_add_library(flockid
+  SOURCES
+    src/grid_labeller.cpp
+)

@@ -1,0 +1,1 @@
+# render: off-screen OSMesa renderer of world snapshots, PNG frame export.

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages herdsim needs, and only those that are missing.
+# Usage: scripts/setup.sh [--bench] [--video] [--plots] [--mpi] [--all]
+#   (no flag)  build + test dependencies
+#   --bench    adds libopencv-dev (peer for the labelling benchmarks)
+#   --video    adds ffmpeg (for `herdsim run --video`)
+#   --plots    adds gnuplot-nox (figures of `herdsim experiment` and `herdsim sweep`)
+#   --mpi      adds Open MPI (libopenmpi-dev, openmpi-bin) for `herdsim sweep --mpi`
+# Idempotent; prints nothing when everything is already installed. Needs root for apt-get.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libbox2d-dev libeigen3-dev libosmesa6-dev libyaml-cpp-dev libpng-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
+  libstb-dev fonts-dejavu-core nlohmann-json3-dev
+)
+for arg in "$@"; do
+  case "$arg" in
+    --bench) packages+=(libopencv-dev) ;;
+    --video) packages+=(ffmpeg) ;;
+    --plots) packages+=(gnuplot-nox) ;;
+    --mpi) packages+=(libopenmpi-dev openmpi-bin) ;;
+    --all) packages+=(libopencv-dev ffmpeg gnuplot-nox libopenmpi-dev openmpi-bin) ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else
+    echo "setup.sh: missing packages (${missing[*]}) and not root; run as root." >&2; exit 1
+  fi
+else SUDO=""; fi
+
+echo "setup.sh: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,320 @@
+#pragma once
+// A scenario: the plain, validated description of one run, as loaded from a YAML file.
+// Nothing past the loader sees YAML. Every field has a default; units are SI unless said.
+// The field list in describe() is the schema: loader, `--set`, sweeps and
+// scenarios/README.md are all generated from it.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "behaviors/describe.hpp"
+#include "behaviors/observation.hpp"
+#include "behaviors/params.hpp"
+#include "flockid/point_labeller.hpp"
+#include "flockid/types.hpp"
+
+namespace sim {
+
+using behaviors::Choice;
+using behaviors::Limits;
+using flockid::Vec2;
+
+using behaviors::Pose;
+
+enum class ObstacleShape { Rectangle, Circle, Polygon };
+inline constexpr Choice<ObstacleShape> kObstacleShapeChoices[] = {
+    {"rectangle", ObstacleShape::Rectangle}, {"circle", ObstacleShape::Circle},
+    {"polygon", ObstacleShape::Polygon}};
+inline std::span<const Choice<ObstacleShape>> choices(ObstacleShape) { return kObstacleShapeChoices; }
+
+/// A static obstacle.
+struct ObstacleConfig {
+  ObstacleShape type = ObstacleShape::Rectangle;
+  Vec2 centre;                ///< m (rectangle, circle)
+  Vec2 size{1.0, 1.0};        ///< m, width and height (rectangle)
+  double angle = 0.0;         ///< rad (rectangle)
+  double radius = 0.5;        ///< m (circle)
+  std::vector<Vec2> points;   ///< m, convex polygon vertices, 3..8 (polygon)
+
+  template <class V>
+  void describe(V& v) {
+    v.field("type", type, "", "rectangle | circle | polygon");
+    v.field("centre", centre, "m", "centre (rectangle, circle)");
+    v.field("size", size, "m", "width and height (rectangle)", Limits::positive());
+    v.field("angle", angle, "rad", "rotation (rectangle)");
+    v.field("radius", radius, "m", "radius (circle)", Limits::positive());
+    v.list("points", points, "convex polygon vertices, 3..8 (polygon)");
+  }
+};
+
+/// A bitmap floor plan: dark pixels are obstacles.
+struct MapConfig {
+  std::string image;            ///< PNG path, relative to the scenario file; empty = no map
+  double metres_per_pixel = 0.1;///< m
+  Vec2 origin;                  ///< m, world position of the image's bottom-left corner
+  int threshold = 128;          ///< grey level below which a pixel is an obstacle
+
+  template <class V>
+  void describe(V& v) {
+    v.field("image", image, "", "PNG floor plan, relative to the scenario file (empty: none)");
+    v.field("metres_per_pixel", metres_per_pixel, "m", "pixel size", Limits::positive());
+    v.field("origin", origin, "m", "world position of the image's bottom-left corner");
+    v.field("threshold", threshold, "", "grey level below which a pixel is an obstacle", Limits::range(1, 256));
+  }
+};
+
+/// The arena and its physics.
+struct WorldConfig {
+  Vec2 size{40.0, 40.0};        ///< m, arena [0,w] x [0,h]
+  bool walls = true;            ///< solid walls around the arena
+  double physics_hz = 60.0;     ///< Hz, physics step rate
+  double control_hz = 10.0;     ///< Hz, control (sense/decide) rate; physics_hz must be a multiple
+  int velocity_iterations = 8;  ///< Box2D solver
+  int position_iterations = 3;  ///< Box2D solver
+  std::vector<ObstacleConfig> obstacles;
+  MapConfig map;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("size", size, "m", "arena width and height", Limits::positive());
+    v.field("walls", walls, "", "solid walls around the arena");
+    v.field("physics_hz", physics_hz, "Hz", "physics step rate", Limits::positive());
+    v.field("control_hz", control_hz, "Hz", "control rate (physics_hz must be a multiple)", Limits::positive());
+    v.field("velocity_iterations", velocity_iterations, "", "Box2D velocity iterations", Limits::range(1, 100));
+    v.field("position_iterations", position_iterations, "", "Box2D position iterations", Limits::range(1, 100));
+    v.list("obstacles", obstacles, "static obstacles");
+    v.section("map", map, "bitmap floor plan");
+  }
+};
+
+enum class GoalShape { Circle, Rectangle };
+inline constexpr Choice<GoalShape> kGoalShapeChoices[] = {
+    {"circle", GoalShape::Circle}, {"rectangle", GoalShape::Rectangle}};
+inline std::span<const Choice<GoalShape>> choices(GoalShape) { return kGoalShapeChoices; }
+
+/// The region the sheep must be brought to.
+struct GoalConfig {
+  GoalShape shape = GoalShape::Circle;
+  Vec2 centre{5.0, 5.0};   ///< m
+  double radius = 4.0;     ///< m (circle)
+  Vec2 size{8.0, 8.0};     ///< m (rectangle)
+
+  template <class V>
+  void describe(V& v) {
+    v.field("shape", shape, "", "circle | rectangle");
+    v.field("centre", centre, "m", "centre of the goal region");
+    v.field("radius", radius, "m", "radius (circle)", Limits::positive());
+    v.field("size", size, "m", "width and height (rectangle)", Limits::positive());
+  }
+};
+
+/// Differential-drive robot parameters.
+struct RobotConfig {
+  double radius = 0.2;            ///< m, circular footprint
+  double wheel_base = 0.3;        ///< m, distance between the wheels
+  double max_wheel_speed = 1.0;   ///< m/s
+  double max_wheel_accel = 4.0;   ///< m/s^2
+  double density = 1.0;           ///< kg/m^2
+
+  template <class V>
+  void describe(V& v) {
+    v.field("radius", radius, "m", "circular footprint radius", Limits::positive());
+    v.field("wheel_base", wheel_base, "m", "distance between the wheels", Limits::positive());
+    v.field("max_wheel_speed", max_wheel_speed, "m/s", "wheel speed limit", Limits::positive());
+    v.field("max_wheel_accel", max_wheel_accel, "m/s^2", "wheel acceleration limit", Limits::positive());
+    v.field("density", density, "kg/m^2", "body density", Limits::positive());
+  }
+};
+
+/// Range sensor: rays spread evenly over the field of view, centred on the heading.
+struct RangerConfig {
+  int rays = 8;               ///< number of rays (0 = no ranger)
+  double fov = 6.283185307179586;  ///< rad, field of view
+  double max_range = 2.0;     ///< m
+  double noise = 0.0;         ///< m, std. dev. of Gaussian range noise
+
+  template <class V>
+  void describe(V& v) {
+    v.field("rays", rays, "", "number of rays (0: no ranger)", Limits::range(0, 360));
+    v.field("fov", fov, "rad", "field of view", Limits::range(0, 6.283185307179586));
+    v.field("max_range", max_range, "m", "maximum range", Limits::positive());
+    v.field("noise", noise, "m", "std. dev. of Gaussian range noise", Limits::nonNegative());
+  }
+};
+
+enum class PlacementType { Uniform, Clusters, List };
+inline constexpr Choice<PlacementType> kPlacementChoices[] = {
+    {"uniform", PlacementType::Uniform}, {"clusters", PlacementType::Clusters},
+    {"list", PlacementType::List}};
+inline std::span<const Choice<PlacementType>> choices(PlacementType) { return kPlacementChoices; }
+
+/// A cluster of sheep: `count` sheep around `centre` with Gaussian spread.
+struct ClusterConfig {
+  Vec2 centre{20.0, 20.0};  ///< m
+  double spread = 2.0;      ///< m, std. dev. of positions
+  int count = 10;           ///< sheep in this cluster
+
+  template <class V>
+  void describe(V& v) {
+    v.field("centre", centre, "m", "cluster centre");
+    v.field("spread", spread, "m", "std. dev. of positions", Limits::nonNegative());
+    v.field("count", count, "", "sheep in this cluster", Limits::range(0, 1e7));
+  }
+};
+
+/// Where the sheep start (no overlaps, never inside obstacles).
+struct PlacementConfig {
+  PlacementType type = PlacementType::Uniform;
+  Vec2 min{1.0, 1.0};      ///< m, uniform region lower corner
+  Vec2 max{39.0, 39.0};    ///< m, uniform region upper corner
+  std::vector<ClusterConfig> clusters;  ///< clusters (counts must add up to sheep.count)
+  std::vector<Vec2> positions;          ///< m, explicit list (length must be sheep.count)
+
+  template <class V>
+  void describe(V& v) {
+    v.field("type", type, "", "uniform | clusters | list");
+    v.field("min", min, "m", "uniform region lower corner");
+    v.field("max", max, "m", "uniform region upper corner");
+    v.list("clusters", clusters, "clusters (counts add up to sheep.count)");
+    v.list("positions", positions, "explicit positions (one per sheep)");
+  }
+};
+
+/// The sheep.
+struct SheepConfig {
+  int count = 50;
+  PlacementConfig placement;
+  RobotConfig robot;
+  RangerConfig ranger;
+  behaviors::SheepBehavior behavior = behaviors::SheepBehavior::Strombom;
+  behaviors::SheepModelParams model;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("count", count, "", "number of sheep", Limits::range(0, 1e7));
+    v.section("placement", placement, "start positions");
+    v.section("robot", robot, "differential-drive parameters");
+    v.section("ranger", ranger, "range sensor");
+    v.field("behavior", behavior, "", "wander | strombom");
+    v.section("model", model, "Stromboem sheep model parameters");
+  }
+};
+
+enum class ViewSharing { Individual, Shared };
+inline constexpr Choice<ViewSharing> kViewChoices[] = {
+    {"individual", ViewSharing::Individual}, {"shared", ViewSharing::Shared}};
+inline std::span<const Choice<ViewSharing>> choices(ViewSharing) { return kViewChoices; }
+
+/// The shepherds.
+struct ShepherdConfig {
+  int count = 1;
+  std::vector<Pose> start;        ///< start poses; missing ones are spread along the arena's bottom edge
+  double vision_radius = 10.0;    ///< m
+  double vision_noise = 0.0;      ///< m, std. dev. of observed position noise
+  bool occlusion = false;         ///< obstacles block line of sight
+  ViewSharing view = ViewSharing::Individual;
+  RobotConfig robot;
+  RangerConfig ranger;
+  behaviors::ShepherdBehavior behavior = behaviors::ShepherdBehavior::Herd;
+  behaviors::ShepherdParams params;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("count", count, "", "number of shepherds", Limits::range(0, 1e5));
+    v.list("start", start, "start poses [x, y, theta]");
+    v.field("vision_radius", vision_radius, "m", "vision radius", Limits::positive());
+    v.field("vision_noise", vision_noise, "m", "std. dev. of observed position noise", Limits::nonNegative());
+    v.field("occlusion", occlusion, "", "obstacles block line of sight");
+    v.field("view", view, "", "individual | shared");
+    v.section("robot", robot, "differential-drive parameters");
+    v.section("ranger", ranger, "range sensor");
+    v.field("behavior", behavior, "", "goto | herd | strombom");
+    v.section("params", params, "shepherd behaviour parameters");
+  }
+};
+
+/// Flock identification, as the shepherds run it.
+struct FlockidConfig {
+  flockid::Method method = flockid::Method::Grid;
+  double comm_range = 1.0;   ///< m, sheep communication range R
+  double cell_size = 0.0;    ///< m, grid cell size (0: comm_range)
+  int connectivity = 8;      ///< 4 or 8
+  int every = 1;             ///< label every k control ticks
+  double compact_factor = 6.0;  ///< compact-area factor s
+
+  template <class V>
+  void describe(V& v) {
+    v.field("method", method, "", "grid | exact | compact-area | flock-blobs | perceived-centre");
+    v.field("comm_range", comm_range, "m", "sheep communication range", Limits::positive());
+    v.field("cell_size", cell_size, "m", "grid cell size (0: comm_range)", Limits::nonNegative());
+    v.field("connectivity", connectivity, "", "4 or 8", Limits::range(4, 8));
+    v.field("every", every, "", "label every k control ticks", Limits::range(1, 1e6));
+    v.field("compact_factor", compact_factor, "", "compact-area radius factor", Limits::positive());
+  }
+};
+
+/// How long and from which seed.
+struct RunConfig {
+  double time_limit = 300.0;     ///< s of simulated time
+  double goal_fraction = 1.0;    ///< stop when this fraction of sheep is inside the goal
+  std::uint64_t seed = 1;
+
+  template <class V>
+  void describe(V& v) {
+    v.field("time_limit", time_limit, "s", "simulated time limit", Limits::positive());
+    v.field("goal_fraction", goal_fraction, "", "fraction of sheep in the goal that ends the run", Limits::unit());
+    v.field("seed", seed, "", "seed of every random draw");
+  }
+};
+
+/// What a run writes.
+struct OutputConfig {
+  int metrics_every = 1;        ///< control ticks between metrics rows
+  bool trajectory = true;       ///< record poses and observations
+  int trajectory_every = 1;     ///< control ticks between trajectory records
+  bool frames = false;          ///< render PNG frames
+  int every = 1;                ///< control ticks between frames
+  Vec2 frame_size{800, 800};    ///< pixels
+  int png_level = 1;            ///< zlib level 0..9
+
+  template <class V>
+  void describe(V& v) {
+    v.field("metrics_every", metrics_every, "", "control ticks between metrics rows", Limits::range(1, 1e9));
+    v.field("trajectory", trajectory, "", "record poses and observations");
+    v.field("trajectory_every", trajectory_every, "", "control ticks between trajectory records", Limits::range(1, 1e9));
+    v.field("frames", frames, "", "render PNG frames");
+    v.field("every", every, "", "control ticks between frames", Limits::range(1, 1e9));
+    v.field("frame_size", frame_size, "px", "frame width and height", Limits::range(16, 8192));
+    v.field("png_level", png_level, "", "PNG zlib compression level", Limits::range(0, 9));
+  }
+};
+
+/// The whole scenario.
+struct Scenario {
+  std::string name;   ///< defaults to the file's stem
+  WorldConfig world;
+  GoalConfig goal;
+  SheepConfig sheep;
+  ShepherdConfig shepherds;
+  FlockidConfig flockid;
+  RunConfig run;
+  OutputConfig output;
+
+  std::string source_path;  ///< file it was loaded from (not a YAML key)
+
+  template <class V>
+  void describe(V& v) {
+    v.field("name", name, "", "scenario name (default: file stem)");
+    v.section("world", world, "arena, obstacles and physics");
+    v.section("goal", goal, "goal region");
+    v.section("sheep", sheep, "the sheep");
+    v.section("shepherds", shepherds, "the shepherds");
+    v.section("flockid", flockid, "flock identification");
+    v.section("run", run, "time limit, termination and seed");
+    v.section("output", output, "what the run writes");
+  }
+};
+
+}  // namespace sim

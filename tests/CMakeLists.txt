@@ -1,0 +1,2 @@
+# One subfolder per library; each registers its GoogleTest executables with herdsim_add_test.
+add_subdirectory(sim)
