@@ -1,0 +1,167 @@
+#pragma once
+// The simulated world: a Box2D 2.4 world (top-down, no gravity) holding the arena walls,
+// static obstacles, an optional bitmap floor plan, and differential-drive robots (sheep and
+// shepherds). Box2D stays behind a pimpl: only sim/src includes it.
+//
+// One control tick, controlTick(), runs these phases in this order:
+//   1. sense      every robot's sensors, from the state at the start of the tick:
+//                 neighbours (each sheep: its n_nearest nearest sheep plus every sheep within
+//                 the repulsion radius, and the shepherds within the detection radius; own
+//                 uniform-grid spatial hash), vision (each shepherd: sheep and other shepherds
+//                 within vision_radius, optional noise and occlusion by static obstacles),
+//                 ranger (N rays; robots and static geometry).
+//   2. identify   the shepherds' flock identification (flockid) on what they saw, every
+//                 flockid.every ticks (individual view: one labelling per shepherd; shared:
+//                 one labelling of the union of the views, every shepherd an observer).
+//   3. behaviours one controller call per robot (sheep: wander | strombom; shepherds:
+//                 goto | herd | strombom), in robot order, giving (v, omega) commands.
+//   4. apply      commands become wheel-speed targets: v_L,R = v -/+ omega*b/2, saturated
+//                 by scaling both by v_max / max(|v_L|, |v_R|) (keeps the curvature).
+//   5. physics    physics_hz / control_hz fixed Box2D steps; before each, every wheel moves
+//                 toward its target by at most max_wheel_accel*dt and the body gets the
+//                 resulting non-holonomic velocity (see sim/src/drive.hpp).
+//   6. clock      tick += 1, time = tick / control_hz; goal count and termination updated.
+// Observers (metrics, trajectory, frames) belong to the caller and run after controlTick().
+//
+// Robots are indexed sheep first (0..S-1), then shepherds (S..S+H-1), in scenario order;
+// bodies are created in that order. Every random draw comes from behaviors::Rng streams
+// derived from (run.seed, stream index), so the same scenario and seed give bit-identical
+// states on the same build (see stateHash()).
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "behaviors/observation.hpp"
+#include "flockid/point_labeller.hpp"
+#include "flockid/types.hpp"
+#include "sim/scenario.hpp"
+
+namespace sim {
+
+/// Wall-clock cost of the phases of one control tick, microseconds.
+struct PhaseTimes {
+  double sense_us = 0.0;       ///< phase 1
+  double identify_us = 0.0;    ///< phase 2 (0 on ticks where labelling did not run)
+  double behaviours_us = 0.0;  ///< phases 3 and 4
+  double physics_us = 0.0;     ///< phase 5 (all sub-steps)
+  double total_us = 0.0;       ///< the whole controlTick() call
+};
+
+/// One flockid labelling call of the identify phase: exactly what flockid was given and
+/// what it returned, so a run can be recorded and replayed.
+struct IdentifyView {
+  std::vector<std::int32_t> shepherds;        ///< shepherd indices (0..H-1) whose view this is
+  std::vector<std::int32_t> sheep_ids;        ///< sheep index of each observed position
+  std::vector<flockid::Vec2> positions;       ///< m, observed (possibly noisy) positions given to flockid
+  std::vector<flockid::Observer> observers;   ///< the observers given to flockid
+  flockid::PointLabels labels;                ///< flockid's result; labels.flock_of parallels positions
+};
+
+/// Result of the identify phase: one view per shepherd (individual) or a single view
+/// (shared); empty when there are no shepherds.
+struct Identification {
+  std::int64_t tick = -1;           ///< control tick in which it was computed (-1: never)
+  std::vector<IdentifyView> views;
+};
+
+/// What one controlTick() did.
+struct TickReport {
+  std::int64_t tick = 0;      ///< index of the tick that ran (0 for the first)
+  double time = 0.0;          ///< s, simulated time after the tick
+  PhaseTimes phases;          ///< wall-clock cost per phase
+  bool identified = false;    ///< the identify phase labelled in this tick
+  /// The current identification (this tick's when `identified`, else the last one). Owned by
+  /// the World; valid until the next controlTick().
+  const Identification* identification = nullptr;
+};
+
+/// How a run stands.
+enum class Outcome {
+  Running,      ///< neither goal nor time limit reached
+  GoalReached,  ///< at least run.goal_fraction of the sheep are inside the goal
+  TimeLimit,    ///< run.time_limit of simulated time elapsed first
+};
+
+/// Called at the end of the behaviours phase with the command of every robot (sheep then
+/// shepherds); it may overwrite them. Tests and scripted setups drive robots with it.
+using CommandHook = std::function<void(std::span<behaviors::DriveCommand> commands)>;
+
+/// The simulated world of one scenario.
+class World {
+ public:
+  /// Builds the world from a validated scenario: walls, obstacles, bitmap map, then the
+  /// robots (sheep, then shepherds). Sheep are placed per sheep.placement without overlaps,
+  /// inside the arena and never touching an obstacle or a shepherd; a cluster too tight for
+  /// its count grows its spread until it fits. Throws std::runtime_error naming the key
+  /// (e.g. "sheep.count: ...", "shepherds.start[1]: ...") when the robots cannot be placed
+  /// or the map image cannot be read. Asserts on programmer errors (e.g. a non-integer
+  /// physics_hz / control_hz ratio, which the loader rejects).
+  explicit World(const Scenario& scenario);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Runs one control tick (the phases listed at the top of this header).
+  TickReport controlTick();
+
+  /// The scenario this world was built from.
+  const Scenario& scenario() const;
+  /// Control ticks completed.
+  std::int64_t tick() const;
+  /// s, simulated time: tick() / control_hz.
+  double time() const;
+  /// Number of sheep (robots 0..S-1).
+  int sheepCount() const;
+  /// Number of shepherds (robots S..S+H-1).
+  int shepherdCount() const;
+  /// Poses of every robot, sheep then shepherds, as of the end of the last tick.
+  std::span<const behaviors::Pose> poses() const;
+  /// m/s, world-frame linear velocities of every robot, same order as poses().
+  std::span<const flockid::Vec2> velocities() const;
+  /// m, footprint radius of robot `robot`.
+  double robotRadius(int robot) const;
+
+  /// The goal region.
+  const behaviors::GoalRegion& goal() const;
+  /// Sheep whose centre is inside the goal region, as of the end of the last tick.
+  int sheepInGoal() const;
+  /// True once the run is over (goal fraction reached or time limit).
+  bool done() const;
+  /// Goal reached, time limit, or still running (goal takes precedence when both hold).
+  Outcome outcome() const;
+
+  /// Ground truth: flockid's Exact method on all sheep (no observers) with
+  /// flockid.comm_range, for the current poses. Computed on first call after each tick.
+  const flockid::PointLabels& actualFlocks() const;
+  /// The identify phase's most recent result (tick -1 and no views before the first tick).
+  const Identification& identification() const;
+
+  /// Last ranger scan of robot `robot` (empty ranges when it has no ranger). Valid until
+  /// the next controlTick().
+  behaviors::RangerScan rangerScan(int robot) const;
+  /// Sheep that shepherd `shepherd` (0..H-1) saw in the last sense phase, nearest first.
+  std::span<const behaviors::Seen> seenSheep(int shepherd) const;
+  /// Neighbouring sheep that sheep `sheep` sensed in the last sense phase, nearest first.
+  std::span<const behaviors::Seen> neighbours(int sheep) const;
+
+  /// Installs (or, with an empty function, removes) the command hook.
+  void setCommandHook(CommandHook hook);
+  /// Moves robot `robot` to `pose` with zero velocity and zero wheel speeds (tests and
+  /// scripted setups; overlaps are resolved by the next physics step).
+  void setPose(int robot, const behaviors::Pose& pose);
+
+  /// Hash of the bit patterns of every robot's position, angle, linear and angular velocity,
+  /// wheel speeds, and the tick: equal across runs iff the states are identical.
+  std::uint64_t stateHash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sim
