@@ -38,6 +38,7 @@
 #include "flockid/point_labeller.hpp"
 #include "flockid/types.hpp"
 #include "sim/scenario.hpp"
+#include "sim/snapshot.hpp"
 
 namespace sim {
 
@@ -140,6 +141,12 @@ class World {
   const flockid::PointLabels& actualFlocks() const;
   /// The identify phase's most recent result (tick -1 and no views before the first tick).
   const Identification& identification() const;
+
+  /// The current state as plain values for render/ and recording: arena, obstacles, map,
+  /// goal, robots, and the identified flocks (for several individual views: the first
+  /// shepherd's). `with_actual` also fills flocks_actual (costs actualFlocks()); otherwise
+  /// it is -1.
+  Snapshot snapshot(bool with_actual = true) const;
 
   /// Last ranger scan of robot `robot` (empty ranges when it has no ranger). Valid until
   /// the next controlTick().
