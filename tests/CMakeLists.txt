@@ -1,2 +1,3 @@
 # One subfolder per library; each registers its GoogleTest executables with herdsim_add_test.
 add_subdirectory(sim)
+add_subdirectory(behaviors)

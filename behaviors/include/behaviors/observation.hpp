@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 
+#include "behaviors/occupancy_grid.hpp"
 #include "flockid/types.hpp"
 
 namespace behaviors {
@@ -32,6 +33,9 @@ struct RangerScan {
   std::span<const double> ranges;  ///< m, one per ray
   double fov = 0.0;                ///< rad
   double max_range = 0.0;          ///< m
+  /// m, distance from the robot's centre at which the rays start (0: at the centre,
+  /// body_radius: at the body's edge); avoidance adds it back to get centre distances.
+  double origin_radius = 0.0;
   /// Angle of ray i relative to the heading, rad.
   double rayAngle(std::size_t i) const {
     return -fov / 2 + fov * (static_cast<double>(i) + 0.5) / static_cast<double>(ranges.size());
@@ -51,6 +55,17 @@ struct GoalRegion {
   }
 };
 
+/// What the differential drive can do: the (v, omega) mapping keeps every command inside
+/// these limits, turning first (see drive.hpp).
+struct DriveLimits {
+  double max_wheel_speed = 1.0;  ///< m/s, per wheel
+  double wheel_base = 0.3;       ///< m, distance between the wheels
+  /// Fastest forward speed, m/s (both wheels at max_wheel_speed).
+  double maxSpeed() const { return max_wheel_speed; }
+  /// Fastest turn rate, rad/s (wheels at +-max_wheel_speed).
+  double maxTurnRate() const { return 2.0 * max_wheel_speed / wheel_base; }
+};
+
 /// What a sheep senses in one control tick.
 struct SheepObservation {
   std::int32_t id = 0;
@@ -60,6 +75,9 @@ struct SheepObservation {
   std::span<const Seen> shepherds;///< shepherds within the detection radius, nearest first
   RangerScan ranger;
   double time = 0.0;              ///< s, simulated
+  double control_period = 0.1;    ///< s, time between control ticks (1 / control_hz)
+  DriveLimits drive;              ///< this robot's wheel limits
+  double body_radius = 0.2;       ///< m, this robot's footprint radius
 };
 
 /// What a shepherd senses in one control tick (flocks come from the identify phase).
@@ -71,6 +89,12 @@ struct ShepherdObservation {
   RangerScan ranger;
   GoalRegion goal;
   double time = 0.0;               ///< s, simulated
+  double control_period = 0.1;     ///< s, time between control ticks (1 / control_hz)
+  DriveLimits drive;               ///< this robot's wheel limits
+  double body_radius = 0.2;        ///< m, this robot's footprint radius
+  /// Static obstacles for path planning, already inflated by the robot radius (see
+  /// behaviors::inflated); null or empty = plan straight lines. Filled once by sim.
+  const OccupancyGrid* obstacles = nullptr;
 };
 
 /// Differential-drive command: forward speed and turn rate, before saturation.

@@ -1,0 +1,22 @@
+#include "behaviors/go_to.hpp"
+
+#include "behaviors/avoidance.hpp"
+#include "behaviors/drive.hpp"
+#include "behaviors/vec_math.hpp"
+
+namespace behaviors {
+
+Vec2 gotoTarget(const ShepherdObservation& obs, const ShepherdParams& params) {
+  return params.goto_goal ? obs.goal.centre : params.target;
+}
+
+DriveCommand gotoStep(const ShepherdObservation& obs, const ShepherdParams& params) {
+  const Vec2 target = gotoTarget(obs, params);
+  if (distance(obs.pose.position(), target) <= params.goal_tolerance) return {};
+  const Vec2 desired = velocityToPoint(obs.pose.position(), target, params.speed, params.drive);
+  const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
+  return driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive,
+                     params.drive);
+}
+
+}  // namespace behaviors

@@ -1,0 +1,17 @@
+#include "behaviors/wander.hpp"
+
+#include "behaviors/avoidance.hpp"
+#include "behaviors/drive.hpp"
+#include "behaviors/vec_math.hpp"
+
+namespace behaviors {
+
+DriveCommand wanderStep(const SheepObservation& obs, const SheepModelParams& params, Rng& rng) {
+  const double heading = obs.pose.theta + rng.uniform(-params.wander_turn, params.wander_turn);
+  const Vec2 desired = params.wander_speed * fromAngle(heading);
+  const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
+  return driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive,
+                     params.drive);
+}
+
+}  // namespace behaviors
