@@ -5,6 +5,7 @@ herdsim_add_library(behaviors
     src/drive.cpp
     src/go_to.cpp
     src/occupancy_grid.cpp
+    src/strombom_sheep.cpp
     src/wander.cpp
   DEPS flockid
 )

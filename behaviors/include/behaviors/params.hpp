@@ -102,7 +102,9 @@ struct SheepModelParams {
   double p_graze = 0.05;   ///< probability of a grazing step per tick when no shepherd is within rs
   double wander_speed = 0.3;  ///< m/s, speed of the `wander` behaviour
   double wander_turn = 0.5;   ///< rad, `wander` picks a heading uniformly within +-wander_turn of its own
-  AvoidanceParams avoidance;  ///< walls and obstacles
+  /// Walls and obstacles. Tighter than the shepherds' default because the ranger also
+  /// sees the neighbours, which the model's own repulsion (ra) already handles.
+  AvoidanceParams avoidance{.distance = 0.15, .critical = 0.05, .weight = 1.5};
   DriveParams drive;          ///< heading -> (v, omega)
 
   template <class V>
