@@ -1,9 +1,12 @@
 # sim: the Box2D world, sensors, scenario loading and the run loop. Only sim/src sees Box2D.
 find_package(box2d CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
 herdsim_add_library(sim
   SOURCES
     src/atomic_file.cpp
+    src/image_io.cpp
+    src/npy.cpp
   DEPS behaviors flockid
-  PRIVATE_DEPS box2d::box2d yaml-cpp
+  PRIVATE_DEPS box2d::box2d yaml-cpp PNG::PNG
 )
