@@ -3,6 +3,8 @@ herdsim_add_library(behaviors
   SOURCES
     src/avoidance.cpp
     src/drive.cpp
+    src/flock_identifier.cpp
+    src/flock_tracker.cpp
     src/go_to.cpp
     src/occupancy_grid.cpp
     src/strombom_sheep.cpp

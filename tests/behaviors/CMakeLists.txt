@@ -3,3 +3,4 @@ herdsim_add_test(behaviors_avoidance_test SOURCES avoidance_test.cpp DEPS behavi
 herdsim_add_test(behaviors_wander_test SOURCES wander_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_go_to_test SOURCES go_to_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_strombom_sheep_test SOURCES strombom_sheep_test.cpp DEPS behaviors)
+herdsim_add_test(behaviors_flock_tracker_test SOURCES flock_tracker_test.cpp DEPS behaviors)

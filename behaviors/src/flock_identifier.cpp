@@ -1,0 +1,13 @@
+#include "behaviors/flock_identifier.hpp"
+
+namespace behaviors {
+
+const std::vector<TrackedFlock>& FlockIdentifier::identify(std::span<const std::int32_t> sheep_ids,
+                                                           std::span<const Vec2> positions,
+                                                           std::span<const flockid::Observer> observers,
+                                                           const flockid::PointLabelConfig& config) {
+  labeller_.label(positions, observers, config, labels_);
+  return tracker_.update(sheep_ids, positions, labels_);
+}
+
+}  // namespace behaviors
