@@ -8,6 +8,7 @@ herdsim_add_library(behaviors
     src/go_to.cpp
     src/occupancy_grid.cpp
     src/strombom_sheep.cpp
+    src/strombom_shepherd.cpp
     src/wander.cpp
   DEPS flockid
 )
