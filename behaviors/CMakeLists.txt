@@ -7,6 +7,7 @@ herdsim_add_library(behaviors
     src/flock_tracker.cpp
     src/go_to.cpp
     src/occupancy_grid.cpp
+    src/path_planner.cpp
     src/strombom_sheep.cpp
     src/strombom_shepherd.cpp
     src/wander.cpp
