@@ -5,6 +5,7 @@ herdsim_add_library(behaviors
     src/drive.cpp
     src/flock_identifier.cpp
     src/flock_tracker.cpp
+    src/formation.cpp
     src/go_to.cpp
     src/occupancy_grid.cpp
     src/path_planner.cpp

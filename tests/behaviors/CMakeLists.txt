@@ -6,3 +6,4 @@ herdsim_add_test(behaviors_strombom_sheep_test SOURCES strombom_sheep_test.cpp D
 herdsim_add_test(behaviors_flock_tracker_test SOURCES flock_tracker_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_strombom_shepherd_test SOURCES strombom_shepherd_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_path_planner_test SOURCES path_planner_test.cpp DEPS behaviors)
+herdsim_add_test(behaviors_formation_test SOURCES formation_test.cpp DEPS behaviors)
