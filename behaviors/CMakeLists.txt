@@ -10,6 +10,7 @@ herdsim_add_library(behaviors
     src/occupancy_grid.cpp
     src/path_planner.cpp
     src/strombom_sheep.cpp
+    src/shepherd_team.cpp
     src/strombom_shepherd.cpp
     src/wander.cpp
   DEPS flockid

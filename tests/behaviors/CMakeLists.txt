@@ -7,3 +7,5 @@ herdsim_add_test(behaviors_flock_tracker_test SOURCES flock_tracker_test.cpp DEP
 herdsim_add_test(behaviors_strombom_shepherd_test SOURCES strombom_shepherd_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_path_planner_test SOURCES path_planner_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_formation_test SOURCES formation_test.cpp DEPS behaviors)
+herdsim_add_test(behaviors_shepherd_team_test SOURCES shepherd_team_test.cpp DEPS behaviors)
+herdsim_add_test(behaviors_herding_kinematic_test SOURCES herding_kinematic_test.cpp DEPS behaviors)

@@ -1,0 +1,97 @@
+#pragma once
+// `herd`: the study's integrated multi-shepherd behaviour. One ShepherdTeam::step per
+// control tick takes every shepherd's observation and identified flocks and returns every
+// shepherd's command, so that shepherds can coordinate within the tick. Deterministic: no
+// randomness, fixed tie-breaks, shepherds and flocks processed in index order.
+//
+// One tick:
+//  1. Team flocks: the flocks of all views, merged where they share a sheep (in the shared
+//     view every shepherd's list is the same; in the individual view, shepherds working the
+//     same sheep pool what they see of them, because a formation needs one centre). A
+//     shepherd can be given only flocks in its own view. A flock with every member inside
+//     the goal is delivered and left alone.
+//  2. Choice and assignment: flocks ranked by `policy` (nearest: distance to the closest
+//     shepherd that sees it; largest; farthest-from-goal; ties: smallest member id). With H
+//     shepherds, the top m = min(H, F) flocks get one shepherd each and the other H - m are
+//     shared out in proportion to flock size (largest remainder). Shepherds stay on the flock
+//     they worked last tick while its quota allows (member overlap), then the closest
+//     (shepherd, flock) pairs are taken; a shepherd left over joins its nearest visible flock.
+//  3. Targets: one shepherd -> the steering point; k > 1 -> line (or arc) formation targets,
+//     assigned greedily by distance (formation.hpp). Once every shepherd of the flock is
+//     within formed_tolerance of its target the formation is formed and advances `push`
+//     toward the goal (the shepherds close in and the flock moves off); it stays formed
+//     while everyone is within formed_tolerance + push of the un-advanced targets.
+//  4. Navigation: a path that would cut through the flock's circle (R + clearance) goes
+//     round it instead (aim at the tangent point on the side of the target, then orbit);
+//     when static obstacles block the straight line, A* on the occupancy grid gives
+//     waypoints (replanned when the target moves replan_distance).
+//  5. Ranger obstacle avoidance on top, then the shared (v, omega) mapping.
+// Modes: collecting (approaching its flock), lining up (k > 1, not yet formed), driving
+// (formed and pushing), searching (no flock in view: heading for where it last saw one),
+// idle (nothing to do).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "behaviors/flock_tracker.hpp"
+#include "behaviors/observation.hpp"
+#include "behaviors/params.hpp"
+#include "behaviors/path_planner.hpp"
+#include "behaviors/shepherd_mode.hpp"
+
+namespace behaviors {
+
+/// What one shepherd did in the last step.
+struct ShepherdReport {
+  ShepherdMode mode = ShepherdMode::Idle;
+  std::int32_t flock = -1;  ///< tracked id (in the shepherd's own view) of its flock, -1 none
+  Vec2 target;              ///< m, its formation target (or search point)
+  Vec2 aim;                 ///< m, the point it steered at this tick (tangent point, waypoint)
+};
+
+/// The `herd` controller of all shepherds of a world.
+class ShepherdTeam {
+ public:
+  /// A team of `shepherds` shepherds.
+  explicit ShepherdTeam(int shepherds = 0);
+
+  /// One control tick. `observations[i]` and `flocks[i]` belong to shepherd i (the same
+  /// list for every shepherd in the shared view); fills `commands[i]`. All three spans have
+  /// the team's size.
+  void step(std::span<const ShepherdObservation> observations,
+            std::span<const std::span<const TrackedFlock>> flocks, const ShepherdParams& params,
+            std::span<DriveCommand> commands);
+
+  /// What shepherd `i` did in the last step.
+  const ShepherdReport& report(int i) const { return members_[static_cast<std::size_t>(i)].report; }
+  /// Number of shepherds.
+  int size() const { return static_cast<int>(members_.size()); }
+
+ private:
+  struct Member {
+    ShepherdReport report;
+    std::vector<std::int32_t> worked;  // members of the flock worked last tick
+    bool formed = false;               // its formation counted as formed last tick
+    bool seen_flock = false;           // it has seen a flock at some point
+    Vec2 last_flock;                   // m, centre of the flock it last saw
+    std::vector<Vec2> path;            // A* waypoints toward path_goal
+    std::size_t next_waypoint = 0;
+    Vec2 path_goal;
+    bool has_path = false;
+  };
+  std::vector<Member> members_;
+  PathPlanner planner_;
+};
+
+/// Aim point that takes a robot at `self` to `target` around the disc (`centre`, `radius`)
+/// instead of through it: `target` itself when the segment clears the disc, else a point past
+/// the tangent point on the side of the target (or along the disc's rim when inside
+/// radius + margin). `margin` (m) is the extra ring the robot keeps to.
+Vec2 aroundDisc(Vec2 self, Vec2 target, Vec2 centre, double radius, double margin);
+
+/// Seats per flock: the first m = min(seats, F) flocks (already ranked) get one each, the
+/// other seats - m go out in proportion to `sizes` (largest remainder; ties: rank).
+std::vector<int> proportionalQuotas(std::span<const int> sizes, int seats);
+
+}  // namespace behaviors

@@ -1,0 +1,378 @@
+#include "behaviors/shepherd_team.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "behaviors/avoidance.hpp"
+#include "behaviors/drive.hpp"
+#include "behaviors/formation.hpp"
+#include "behaviors/vec_math.hpp"
+
+namespace behaviors {
+namespace {
+
+// Sheep shared by two ascending member lists.
+int overlap(const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b) {
+  int count = 0;
+  for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+    if (a[i] < b[j]) ++i;
+    else if (b[j] < a[i]) ++j;
+    else { ++count; ++i; ++j; }
+  }
+  return count;
+}
+
+// Smallest circle containing both circles.
+flockid::Circle mergeCircles(const flockid::Circle& a, const flockid::Circle& b) {
+  const double d = distance(a.centre, b.centre);
+  if (d + b.radius <= a.radius) return a;
+  if (d + a.radius <= b.radius) return b;
+  const double radius = (d + a.radius + b.radius) / 2.0;
+  const Vec2 dir = unit(b.centre - a.centre);
+  return {a.centre + (radius - a.radius) * dir, radius};
+}
+
+// A flock as the team sees it this tick.
+struct TeamFlock {
+  std::vector<std::int32_t> members;  // ascending
+  std::vector<Vec2> positions;
+  flockid::Circle circle;
+  std::vector<int> in_view;  // per shepherd: index into its view, -1 when it does not see it
+  bool delivered = false;
+  int quota = 0;
+  std::vector<int> shepherds;  // assigned this tick, ascending
+};
+
+// Adds `flock` (members ascending) into `into`, keeping it ascending; positions alongside.
+void unite(TeamFlock& into, const TrackedFlock& flock) {
+  std::vector<std::int32_t> members;
+  std::vector<Vec2> positions;
+  std::size_t i = 0, j = 0;
+  while (i < into.members.size() || j < flock.members.size()) {
+    const bool take_left = j >= flock.members.size() ||
+                           (i < into.members.size() && into.members[i] <= flock.members[j]);
+    if (take_left) {
+      if (j < flock.members.size() && into.members[i] == flock.members[j]) ++j;
+      members.push_back(into.members[i]);
+      positions.push_back(into.positions[i]);
+      ++i;
+    } else {
+      members.push_back(flock.members[j]);
+      positions.push_back(flock.positions[j]);
+      ++j;
+    }
+  }
+  into.members = std::move(members);
+  into.positions = std::move(positions);
+  into.circle = mergeCircles(into.circle, flock.enclosing);
+}
+
+}  // namespace
+
+ShepherdTeam::ShepherdTeam(int shepherds) : members_(static_cast<std::size_t>(std::max(shepherds, 0))) {}
+
+Vec2 aroundDisc(Vec2 self, Vec2 target, Vec2 centre, double radius, double margin) {
+  const Vec2 to_target = target - self;
+  const double length2 = norm2(to_target);
+  // Closest point of the segment to the centre.
+  const double t = length2 > 0.0 ? std::clamp(dot(centre - self, to_target) / length2, 0.0, 1.0) : 0.0;
+  if (distance(self + t * to_target, centre) >= radius) return target;
+  if (distance(target, centre) < radius) return target;  // target inside: nothing to go round
+
+  const Vec2 from_centre = self - centre;
+  const double d = norm(from_centre);
+  const double ring = radius + margin;
+  const double side = cross(from_centre, target - centre) >= 0.0 ? 1.0 : -1.0;  // +1: counter-clockwise
+  if (d <= ring) {
+    // On (or inside) the ring: follow the rim toward the target, a bounded arc per tick.
+    const double remaining = std::abs(wrapAngle(angleOf(target - centre) - angleOf(from_centre)));
+    const double step = std::min(remaining, 0.6);
+    const double angle = angleOf(d > 0.0 ? from_centre : Vec2{1.0, 0.0}) + side * step;
+    return centre + ring * fromAngle(angle);
+  }
+  // Tangent point from outside, on the target's side, then a little past it along the tangent.
+  const double alpha = std::acos(std::clamp(ring / d, -1.0, 1.0));
+  const Vec2 tangent = centre + ring * fromAngle(angleOf(from_centre) + side * alpha);
+  const Vec2 along = unit(tangent - self);
+  return tangent + ring * along;
+}
+
+std::vector<int> proportionalQuotas(std::span<const int> sizes, int seats) {
+  const int flocks = static_cast<int>(sizes.size());
+  std::vector<int> quota(sizes.size(), 0);
+  const int m = std::min(seats, flocks);
+  if (m <= 0) return quota;
+  double total = 0.0;
+  for (int i = 0; i < m; ++i) total += std::max(sizes[static_cast<std::size_t>(i)], 1);
+  std::vector<double> ideal(static_cast<std::size_t>(m));
+  int sum = 0;
+  for (int i = 0; i < m; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    ideal[k] = seats * std::max(sizes[k], 1) / total;
+    quota[k] = std::max(1, static_cast<int>(std::floor(ideal[k])));
+    sum += quota[k];
+  }
+  // Largest remainder; stable ties by rank.
+  while (sum < seats) {
+    int best = 0;
+    for (int i = 1; i < m; ++i) {
+      if (ideal[static_cast<std::size_t>(i)] - quota[static_cast<std::size_t>(i)] >
+          ideal[static_cast<std::size_t>(best)] - quota[static_cast<std::size_t>(best)]) best = i;
+    }
+    ++quota[static_cast<std::size_t>(best)];
+    ++sum;
+  }
+  while (sum > seats) {
+    int best = -1;
+    for (int i = 0; i < m; ++i) {
+      if (quota[static_cast<std::size_t>(i)] <= 1) continue;
+      if (best < 0 || ideal[static_cast<std::size_t>(i)] - quota[static_cast<std::size_t>(i)] <
+                          ideal[static_cast<std::size_t>(best)] - quota[static_cast<std::size_t>(best)]) best = i;
+    }
+    if (best < 0) break;  // cannot happen: m <= seats
+    --quota[static_cast<std::size_t>(best)];
+    --sum;
+  }
+  return quota;
+}
+
+void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
+                        std::span<const std::span<const TrackedFlock>> flocks,
+                        const ShepherdParams& params, std::span<DriveCommand> commands) {
+  const std::size_t count = observations.size();
+  assert(flocks.size() == count && commands.size() == count);
+  if (members_.size() != count) members_.resize(count);
+  if (count == 0) return;
+  const Vec2 goal = observations[0].goal.centre;
+
+  // 1. Team flocks: merge the views' flocks that share sheep.
+  std::vector<TeamFlock> team;
+  for (std::size_t s = 0; s < count; ++s) {
+    for (std::size_t f = 0; f < flocks[s].size(); ++f) {
+      const TrackedFlock& flock = flocks[s][f];
+      int best = -1, best_overlap = 0;
+      for (std::size_t u = 0; u < team.size(); ++u) {
+        const int o = overlap(team[u].members, flock.members);
+        if (o > best_overlap) { best_overlap = o; best = static_cast<int>(u); }
+      }
+      if (best < 0) {
+        TeamFlock fresh;
+        fresh.members = flock.members;
+        fresh.positions = flock.positions;
+        fresh.circle = flock.enclosing;
+        fresh.in_view.assign(count, -1);
+        team.push_back(std::move(fresh));
+        best = static_cast<int>(team.size()) - 1;
+      } else if (team[static_cast<std::size_t>(best)].members != flock.members) {
+        unite(team[static_cast<std::size_t>(best)], flock);
+      }
+      TeamFlock& into = team[static_cast<std::size_t>(best)];
+      if (into.in_view[s] < 0) into.in_view[s] = static_cast<int>(f);
+    }
+  }
+  for (TeamFlock& flock : team) {
+    flock.delivered = std::all_of(flock.positions.begin(), flock.positions.end(),
+                                  [&](Vec2 p) { return observations[0].goal.contains(p); });
+  }
+
+  // 2. Rank the undelivered flocks by policy.
+  std::vector<int> ranked;
+  std::vector<double> key(team.size(), 0.0);
+  for (std::size_t u = 0; u < team.size(); ++u) {
+    if (team[u].delivered) continue;
+    ranked.push_back(static_cast<int>(u));
+    const TeamFlock& flock = team[u];
+    switch (params.policy) {
+      case FlockPolicy::Nearest: {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t s = 0; s < count; ++s) {
+          if (flock.in_view[s] >= 0) nearest = std::min(nearest, distance(observations[s].pose.position(), flock.circle.centre));
+        }
+        key[u] = nearest;
+        break;
+      }
+      case FlockPolicy::Largest: key[u] = -static_cast<double>(flock.members.size()); break;
+      case FlockPolicy::FarthestFromGoal: key[u] = -distance(flock.circle.centre, goal); break;
+    }
+  }
+  std::sort(ranked.begin(), ranked.end(), [&](int a, int b) {
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    return std::make_tuple(key[ua], team[ua].members.front()) < std::make_tuple(key[ub], team[ub].members.front());
+  });
+  std::vector<int> sizes;
+  for (int u : ranked) sizes.push_back(static_cast<int>(team[static_cast<std::size_t>(u)].members.size()));
+  const std::vector<int> quotas = proportionalQuotas(sizes, static_cast<int>(count));
+  for (std::size_t r = 0; r < ranked.size(); ++r) team[static_cast<std::size_t>(ranked[r])].quota = quotas[r];
+
+  // Assignment: stay on last tick's flock, then closest pairs, then nearest visible flock.
+  std::vector<int> flock_of(count, -1);
+  auto assign = [&](std::size_t s, int u) {
+    flock_of[s] = u;
+    TeamFlock& flock = team[static_cast<std::size_t>(u)];
+    flock.shepherds.push_back(static_cast<int>(s));
+    --flock.quota;
+  };
+  for (std::size_t s = 0; s < count; ++s) {
+    if (members_[s].worked.empty()) continue;
+    int best = -1, best_overlap = 0;
+    for (int u : ranked) {
+      const TeamFlock& flock = team[static_cast<std::size_t>(u)];
+      if (flock.in_view[s] < 0 || flock.quota <= 0) continue;
+      const int o = overlap(flock.members, members_[s].worked);
+      if (o > best_overlap) { best_overlap = o; best = u; }
+    }
+    if (best >= 0) assign(s, best);
+  }
+  std::vector<std::tuple<double, std::size_t, int>> pairs;
+  for (std::size_t s = 0; s < count; ++s) {
+    if (flock_of[s] >= 0) continue;
+    for (int u : ranked) {
+      const TeamFlock& flock = team[static_cast<std::size_t>(u)];
+      if (flock.in_view[s] >= 0 && flock.quota > 0) {
+        pairs.emplace_back(distance(observations[s].pose.position(), flock.circle.centre), s, u);
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [d, s, u] : pairs) {
+    if (flock_of[s] < 0 && team[static_cast<std::size_t>(u)].quota > 0) assign(s, u);
+  }
+  for (std::size_t s = 0; s < count; ++s) {
+    if (flock_of[s] >= 0) continue;
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int u : ranked) {
+      const TeamFlock& flock = team[static_cast<std::size_t>(u)];
+      const double d = distance(observations[s].pose.position(), flock.circle.centre);
+      if (flock.in_view[s] >= 0 && d < best_d) { best_d = d; best = u; }
+    }
+    if (best >= 0) {
+      flock_of[s] = best;
+      team[static_cast<std::size_t>(best)].shepherds.push_back(static_cast<int>(s));
+    }
+  }
+
+  // Remember what each shepherd sees, for searching later.
+  for (std::size_t s = 0; s < count; ++s) {
+    for (const TeamFlock& flock : team) {
+      if (flock.in_view[s] >= 0 && !flock.delivered) {
+        members_[s].seen_flock = true;
+        members_[s].last_flock = flock.circle.centre;
+        break;
+      }
+    }
+  }
+
+  // 3. Targets per flock.
+  std::vector<Vec2> target(count);
+  std::vector<ShepherdMode> mode(count, ShepherdMode::Idle);
+  std::vector<int> around(count, -1);  // team flock to go round, -1 none
+  for (const TeamFlock& flock : team) {
+    if (flock.shepherds.empty()) continue;
+    std::vector<int> crew = flock.shepherds;
+    std::sort(crew.begin(), crew.end());
+    const int k = static_cast<int>(crew.size());
+    const Vec2 c = flock.circle.centre;
+    const double r = flock.circle.radius;
+    const std::vector<Vec2> slots = params.formation == Formation::Arc
+                                        ? arcFormation(c, r, goal, params.offset, params.arc_span, k)
+                                        : lineFormation(c, r, goal, params.offset, k);
+    std::vector<Vec2> positions;
+    for (int s : crew) positions.push_back(observations[static_cast<std::size_t>(s)].pose.position());
+    const std::vector<int> seat = assignGreedy(positions, slots);
+    // Formed: everyone at its slot; stays formed while everyone is within tolerance + push.
+    bool was_formed = true, now_formed = true;
+    for (int i = 0; i < k; ++i) {
+      const auto s = static_cast<std::size_t>(crew[static_cast<std::size_t>(i)]);
+      const double d = distance(positions[static_cast<std::size_t>(i)], slots[static_cast<std::size_t>(seat[static_cast<std::size_t>(i)])]);
+      was_formed = was_formed && members_[s].formed && d <= params.formed_tolerance + params.push;
+      now_formed = now_formed && d <= params.formed_tolerance;
+    }
+    const bool formed = was_formed || now_formed;
+    const Vec2 advance = params.push * towardGoal(c, goal);
+    for (int i = 0; i < k; ++i) {
+      const auto s = static_cast<std::size_t>(crew[static_cast<std::size_t>(i)]);
+      const Vec2 slot = slots[static_cast<std::size_t>(seat[static_cast<std::size_t>(i)])];
+      target[s] = formed ? slot + advance : slot;
+      members_[s].formed = formed;
+      members_[s].worked = flock.members;
+      around[s] = static_cast<int>(&flock - team.data());
+      const double approach = distance(positions[static_cast<std::size_t>(i)], slot);
+      if (formed) mode[s] = ShepherdMode::Driving;
+      else if (k > 1 && approach <= r + params.offset + params.formed_tolerance) mode[s] = ShepherdMode::LiningUp;
+      else mode[s] = ShepherdMode::Collecting;
+      ShepherdReport& report = members_[s].report;
+      const int in_view = flock.in_view[s];
+      report.flock = in_view >= 0 ? flocks[s][static_cast<std::size_t>(in_view)].id : -1;
+    }
+  }
+
+  // 4-5. Navigate each shepherd to its target.
+  for (std::size_t s = 0; s < count; ++s) {
+    Member& member = members_[s];
+    const ShepherdObservation& obs = observations[s];
+    const Vec2 self = obs.pose.position();
+    if (flock_of[s] < 0) {
+      member.worked.clear();
+      member.formed = false;
+      member.report.flock = -1;
+      const bool sees_flock = std::any_of(team.begin(), team.end(), [&](const TeamFlock& f) { return f.in_view[s] >= 0; });
+      if (!sees_flock && member.seen_flock && distance(self, member.last_flock) > params.goal_tolerance) {
+        mode[s] = ShepherdMode::Searching;
+        target[s] = member.last_flock;
+      } else {
+        mode[s] = ShepherdMode::Idle;
+        target[s] = self;
+      }
+    }
+    member.report.mode = mode[s];
+    member.report.target = target[s];
+    if (mode[s] == ShepherdMode::Idle) {
+      member.report.aim = self;
+      member.has_path = false;
+      commands[s] = {};
+      continue;
+    }
+
+    // Round the flock rather than through it.
+    Vec2 aim = target[s];
+    if (around[s] >= 0 && mode[s] != ShepherdMode::Driving) {
+      const TeamFlock& flock = team[static_cast<std::size_t>(around[s])];
+      aim = aroundDisc(self, aim, flock.circle.centre, flock.circle.radius + params.clearance,
+                       0.5 * params.clearance);
+    }
+    // Around static obstacles.
+    const OccupancyGrid* grid = obs.obstacles;
+    if (grid != nullptr && !grid->empty() && !lineOfSight(*grid, self, aim)) {
+      if (!member.has_path || distance(member.path_goal, aim) > params.replan_distance) {
+        member.has_path = planner_.plan(*grid, self, aim, member.path);
+        member.next_waypoint = 0;
+        member.path_goal = aim;
+      }
+      if (member.has_path) {
+        std::vector<Vec2>& path = member.path;
+        while (member.next_waypoint + 1 < path.size() &&
+               (distance(self, path[member.next_waypoint]) <= params.waypoint_tolerance ||
+                lineOfSight(*grid, self, path[member.next_waypoint + 1]))) {
+          ++member.next_waypoint;
+        }
+        if (member.next_waypoint < path.size()) aim = path[member.next_waypoint];
+      }
+    } else {
+      member.has_path = false;
+    }
+    member.report.aim = aim;
+
+    Vec2 desired;
+    if (distance(self, target[s]) > params.goal_tolerance || mode[s] == ShepherdMode::Driving) {
+      desired = velocityToPoint(self, aim, params.speed, params.drive);
+    }
+    const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
+    commands[s] = driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive, params.drive);
+  }
+}
+
+}  // namespace behaviors

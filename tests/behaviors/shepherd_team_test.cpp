@@ -1,0 +1,227 @@
+#include "behaviors/shepherd_team.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "behaviors/formation.hpp"
+#include "behaviors/path_planner.hpp"
+#include "behaviors/random.hpp"
+#include "behaviors/vec_math.hpp"
+
+namespace behaviors {
+namespace {
+
+// A tracked flock from positions (ids 0..n-1 + first_id); enclosing circle: centroid and max
+// distance (an enclosing circle, which is all the team needs).
+TrackedFlock makeFlock(std::int32_t id, std::int32_t first_id, const std::vector<Vec2>& at) {
+  TrackedFlock f;
+  f.id = id;
+  Vec2 sum;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    f.members.push_back(first_id + static_cast<std::int32_t>(i));
+    f.positions.push_back(at[i]);
+    sum += at[i];
+  }
+  f.centre = (1.0 / static_cast<double>(at.size())) * sum;
+  f.enclosing.centre = f.centre;
+  for (const Vec2& p : at) f.enclosing.radius = std::max(f.enclosing.radius, distance(p, f.centre));
+  return f;
+}
+
+std::vector<Vec2> blob(Vec2 c, int n, double r) {
+  std::vector<Vec2> at;
+  for (int i = 0; i < n; ++i) {
+    const double a = 6.283185307179586 * i / n;
+    at.push_back(c + r * fromAngle(a));
+  }
+  return at;
+}
+
+ShepherdObservation shepherdAt(Vec2 p, double theta = 0.0) {
+  ShepherdObservation obs;
+  obs.pose = {p.x, p.y, theta};
+  obs.goal.centre = {5, 5};
+  obs.goal.radius = 3;
+  return obs;
+}
+
+TEST(ShepherdTeam, ProportionalQuotas) {
+  EXPECT_EQ(proportionalQuotas(std::vector<int>{30, 10}, 5), (std::vector<int>{4, 1}));
+  EXPECT_EQ(proportionalQuotas(std::vector<int>{10, 10, 10}, 2), (std::vector<int>{1, 1, 0}));
+  EXPECT_EQ(proportionalQuotas(std::vector<int>{5}, 3), (std::vector<int>{3}));
+  EXPECT_EQ(proportionalQuotas(std::vector<int>{}, 3), (std::vector<int>{}));
+  Rng rng(1, 0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<int> sizes(1 + rng.below(6));
+    for (int& s : sizes) s = 1 + static_cast<int>(rng.below(50));
+    const int seats = 1 + static_cast<int>(rng.below(10));
+    const std::vector<int> q = proportionalQuotas(sizes, seats);
+    EXPECT_EQ(std::accumulate(q.begin(), q.end(), 0), seats);
+    const int m = std::min<int>(seats, static_cast<int>(sizes.size()));
+    double total = 0;
+    for (int i = 0; i < m; ++i) total += sizes[static_cast<std::size_t>(i)];
+    bool all_shares_at_least_one = true;
+    for (int i = 0; i < m; ++i) all_shares_at_least_one &= seats * sizes[static_cast<std::size_t>(i)] / total >= 1.0;
+    for (int i = 0; i < static_cast<int>(sizes.size()); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (i >= m) {
+        EXPECT_EQ(q[k], 0);
+        continue;
+      }
+      EXPECT_GE(q[k], 1);
+      // A larger flock never gets fewer seats than a smaller one.
+      for (int j = 0; j < m; ++j) {
+        if (sizes[static_cast<std::size_t>(j)] < sizes[k]) {
+          EXPECT_GE(q[k], q[static_cast<std::size_t>(j)]) << trial;
+        }
+      }
+      // Plain largest remainder when no flock needs the one-seat floor: within one seat.
+      if (all_shares_at_least_one) {
+        EXPECT_LT(std::abs(q[k] - seats * sizes[k] / total), 1.0) << trial;
+      }
+    }
+  }
+}
+
+TEST(ShepherdTeam, AroundDiscGoesRoundNotThrough) {
+  const Vec2 c{0, 0};
+  // Clear segment: straight to the target.
+  EXPECT_EQ(aroundDisc({-10, 5}, {10, 5}, c, 2.0, 0.5), (Vec2{10, 5}));
+  // Through the disc: the aim point keeps the segment outside radius 2.
+  for (double ty : {0.5, -0.5}) {
+    const Vec2 self{-10, 0}, target{10, ty};
+    const Vec2 aim = aroundDisc(self, target, c, 2.0, 0.5);
+    // Side of the target.
+    EXPECT_GT(aim.y * ty, 0.0);
+    for (int i = 0; i <= 100; ++i) {
+      const Vec2 p = self + (i / 100.0) * (aim - self);
+      EXPECT_GE(norm(p), 2.0 - 1e-9);
+    }
+  }
+  // On the rim: the aim moves along it toward the target's side.
+  const Vec2 aim = aroundDisc({0, -2.2}, {0, 4}, c, 2.0, 0.5);
+  EXPECT_NEAR(norm(aim), 2.5, 1e-9);
+}
+
+TEST(ShepherdTeam, OneShepherdGoesToTheSteeringPointThenDrives) {
+  ShepherdTeam team(1);
+  ShepherdParams params;
+  const TrackedFlock flock = makeFlock(7, 0, blob({20, 20}, 10, 2.0));
+  const std::vector<TrackedFlock> view{flock};
+  const std::vector<std::span<const TrackedFlock>> views{view};
+  const Vec2 p = steeringPoint(flock.enclosing.centre, flock.enclosing.radius, {5, 5}, params.offset);
+
+  std::vector<ShepherdObservation> obs{shepherdAt({35, 20})};
+  std::vector<DriveCommand> cmd(1);
+  team.step(obs, views, params, cmd);
+  EXPECT_EQ(team.report(0).mode, ShepherdMode::Collecting);
+  EXPECT_EQ(team.report(0).flock, 7);
+  EXPECT_NEAR(distance(team.report(0).target, p), 0.0, 1e-9);
+
+  obs[0] = shepherdAt(p + Vec2{0.1, 0.0});
+  team.step(obs, views, params, cmd);
+  EXPECT_EQ(team.report(0).mode, ShepherdMode::Driving);
+  // Advanced by push toward the goal.
+  const Vec2 advanced = p + params.push * unit(Vec2{5, 5} - flock.enclosing.centre);
+  EXPECT_NEAR(distance(team.report(0).target, advanced), 0.0, 1e-9);
+  EXPECT_GT(cmd[0].v + std::abs(cmd[0].omega), 0.0);
+}
+
+TEST(ShepherdTeam, SeveralShepherdsLineUpOnTheLineFormation) {
+  ShepherdParams params;
+  const TrackedFlock flock = makeFlock(0, 0, blob({20, 20}, 12, 3.0));
+  const std::vector<TrackedFlock> view{flock};
+  for (int k = 2; k <= 5; ++k) {
+    ShepherdTeam team(k);
+    std::vector<ShepherdObservation> obs;
+    for (int i = 0; i < k; ++i) obs.push_back(shepherdAt({30.0 + i, 35.0}));
+    const std::vector<std::span<const TrackedFlock>> views(static_cast<std::size_t>(k), view);
+    std::vector<DriveCommand> cmd(static_cast<std::size_t>(k));
+    team.step(obs, views, params, cmd);
+    const std::vector<Vec2> slots = lineFormation(flock.enclosing.centre, flock.enclosing.radius, {5, 5}, params.offset, k);
+    std::vector<Vec2> at;
+    for (const auto& o : obs) at.push_back(o.pose.position());
+    const std::vector<int> seat = assignGreedy(at, slots);
+    for (int i = 0; i < k; ++i) {
+      EXPECT_NEAR(distance(team.report(i).target, slots[static_cast<std::size_t>(seat[static_cast<std::size_t>(i)])]), 0.0, 1e-9);
+      EXPECT_NE(team.report(i).mode, ShepherdMode::Driving);
+    }
+    // Put everyone on its slot: the formation is formed and drives.
+    for (int i = 0; i < k; ++i) obs[static_cast<std::size_t>(i)] = shepherdAt(team.report(i).target);
+    team.step(obs, views, params, cmd);
+    for (int i = 0; i < k; ++i) EXPECT_EQ(team.report(i).mode, ShepherdMode::Driving) << k;
+  }
+}
+
+TEST(ShepherdTeam, ShepherdsAreSharedInProportionToFlockSize) {
+  ShepherdParams params;
+  params.policy = FlockPolicy::Largest;
+  const std::vector<TrackedFlock> view{makeFlock(0, 0, blob({30, 30}, 30, 2.0)),
+                                       makeFlock(1, 100, blob({30, 10}, 10, 1.0))};
+  ShepherdTeam team(5);
+  std::vector<ShepherdObservation> obs;
+  for (int i = 0; i < 5; ++i) obs.push_back(shepherdAt({35.0, 5.0 + 7.0 * i}));
+  const std::vector<std::span<const TrackedFlock>> views(5, view);
+  std::vector<DriveCommand> cmd(5);
+  team.step(obs, views, params, cmd);
+  int on_big = 0, on_small = 0;
+  for (int i = 0; i < 5; ++i) (team.report(i).flock == 0 ? on_big : on_small)++;
+  EXPECT_EQ(on_big, 4);
+  EXPECT_EQ(on_small, 1);
+  // The one on the small flock is the closest to it, shepherd 1 at (35, 12) (closest pairs
+  // after quotas).
+  EXPECT_EQ(team.report(1).flock, 1);
+}
+
+TEST(ShepherdTeam, DeliveredFlocksAreLeftAloneAndUnseenFlocksSearched) {
+  ShepherdParams params;
+  ShepherdTeam team(1);
+  std::vector<TrackedFlock> view{makeFlock(0, 0, blob({5, 5}, 8, 1.0))};  // inside the goal
+  std::vector<std::span<const TrackedFlock>> views{view};
+  std::vector<ShepherdObservation> obs{shepherdAt({20, 20})};
+  std::vector<DriveCommand> cmd(1);
+  team.step(obs, views, params, cmd);
+  EXPECT_EQ(team.report(0).mode, ShepherdMode::Idle);
+  EXPECT_EQ(cmd[0].v, 0.0);
+  // Sees a flock, then loses it: searches where it was.
+  view = {makeFlock(0, 0, blob({25, 25}, 8, 1.0))};
+  views = {view};
+  team.step(obs, views, params, cmd);
+  const std::vector<TrackedFlock> none;
+  views = {none};
+  team.step(obs, views, params, cmd);
+  EXPECT_EQ(team.report(0).mode, ShepherdMode::Searching);
+  EXPECT_NEAR(distance(team.report(0).target, {25, 25}), 0.0, 1e-9);
+}
+
+TEST(ShepherdTeam, PlansAroundStaticObstacles) {
+  // 40 x 40 m at 0.5 m; a wall x in [19.5, 20.5], y in [0, 30] between the shepherd and
+  // its steering point.
+  OccupancyGrid grid;
+  grid.width = grid.height = 80;
+  grid.cell_size = 0.5;
+  grid.occupied.assign(80 * 80, 0);
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 39; x <= 40; ++x) grid.occupied[static_cast<std::size_t>(y) * 80 + x] = 1;
+  }
+  ShepherdParams params;
+  ShepherdTeam team(1);
+  const std::vector<TrackedFlock> view{makeFlock(0, 0, blob({28, 10}, 8, 1.0))};
+  const std::vector<std::span<const TrackedFlock>> views{view};
+  ShepherdObservation o = shepherdAt({10, 10});
+  o.goal.centre = {36, 4};
+  o.obstacles = &grid;
+  std::vector<ShepherdObservation> obs{o};
+  std::vector<DriveCommand> cmd(1);
+  team.step(obs, views, params, cmd);
+  const Vec2 aim = team.report(0).aim;
+  EXPECT_GT(distance(aim, team.report(0).target), 1.0);  // a waypoint, not the target
+  EXPECT_TRUE(lineOfSight(grid, {10, 10}, aim));
+  EXPECT_GT(aim.y, 14.0);  // heading for the wall's end at y = 30 m
+}
+
+}  // namespace
+}  // namespace behaviors
