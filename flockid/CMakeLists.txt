@@ -2,4 +2,13 @@
 herdsim_add_library(flockid
   SOURCES
     src/grid_labeller.cpp
+    src/compact_area.cpp
+    src/enclosing_circle.cpp
+    src/exact_labeller.cpp
+    src/flock_blobs.cpp
+    src/grid_points_labeller.cpp
+    src/metrics.cpp
+    src/perceived_centre.cpp
+    src/point_labeller.cpp
+    src/scene_generator.cpp
 )

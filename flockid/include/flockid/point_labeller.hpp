@@ -8,7 +8,13 @@
 #include <optional>
 #include <vector>
 
+#include "flockid/compact_area.hpp"
+#include "flockid/enclosing_circle.hpp"
+#include "flockid/exact_labeller.hpp"
+#include "flockid/flock_blobs.hpp"
 #include "flockid/grid_labeller.hpp"
+#include "flockid/grid_points_labeller.hpp"
+#include "flockid/perceived_centre.hpp"
 #include "flockid/types.hpp"
 
 namespace flockid {
@@ -36,6 +42,9 @@ struct PointLabelConfig {
   Connectivity connectivity = Connectivity::Eight;  ///< grid method neighbourhood
   double body_radius = 0.5;    ///< m, sheep body radius (compact-area, flock-blobs)
   double compact_factor = 6.0; ///< compact-area radius factor s in r = body_radius*sqrt(2n)*s
+  /// Compute each flock's centre, centre_radius and enclosing circle. false leaves them zero
+  /// and reports only ids and member counts ("labels only", e.g. for benchmarks).
+  bool geometry = true;
 };
 
 /// One identified flock.
@@ -44,6 +53,7 @@ struct Flock {
   std::int32_t members = 0;  ///< number of sheep
   Vec2 centre;               ///< m, mean member position
   Circle enclosing;          ///< smallest enclosing circle of the members (Welzl)
+  double centre_radius = 0.0;  ///< m, largest member distance from `centre` (Razali's radius)
 };
 
 /// Result of one labelling call.
@@ -53,7 +63,20 @@ struct PointLabels {
 };
 
 /// Reusable point labeller: keeps its hash tables, grids and union-find buffers between
-/// calls, so a shepherd calling it every control tick allocates nothing in steady state.
+/// calls, so a shepherd calling it every control tick allocates nothing in steady state
+/// with the grid and exact methods (the baselines allocate a little per call).
+///
+/// Observation: sheep i is observed iff some observer o has
+/// (x_i - x_o)^2 + (y_i - y_o)^2 <= vision_radius_o^2 (inclusive, in double precision);
+/// with no observers every sheep is observed. Only observed sheep take part in the method,
+/// and the others get kUnseen. Cost O(N * observers) for that test, then the method's own:
+///  - Grid: GridPointsLabeller with cell_size (0: comm_range) and `connectivity`; the grid's
+///    origin is the lower-left corner of the observed sheep's bounding box.
+///  - Exact: ExactLabeller with comm_range (distance <= R is a neighbour), expected O(N).
+///  - CompactArea: CompactAreaLabeller with body_radius and compact_factor.
+///  - FlockBlobs: FlockBlobsLabeller with body_radius (cell = 2 * body_radius, 8-connected).
+///  - PerceivedCentre: PerceivedCentreLabeller (one flock per observer, nearest wins).
+/// Flock ids are canonical for every method: flocks ordered by their smallest sheep index.
 class PointLabeller {
  public:
   /// Labels `sheep` as seen by `observers` (empty span = every sheep observed) into `out`.
@@ -62,17 +85,16 @@ class PointLabeller {
              const PointLabelConfig& config, PointLabels& out);
 
  private:
-  struct Buffers;
-  std::vector<std::int32_t> parent_;
-  std::vector<std::int32_t> observed_;
-  std::vector<std::uint8_t> cells_;
-  std::vector<std::int32_t> cell_labels_;
-  std::vector<std::int32_t> scratch_;
-  GridLabeller grid_;
+  std::vector<std::int32_t> observed_;  // indices of observed sheep, ascending
+  std::vector<Vec2> points_;            // their positions
+  std::vector<std::int32_t> labels_;    // per observed sheep: canonical flock id
+  std::vector<std::int32_t> start_;     // per flock: first slot in grouped_
+  std::vector<Vec2> grouped_;           // observed positions grouped by flock
+  ExactLabeller exact_;
+  GridPointsLabeller grid_;
+  CompactAreaLabeller compact_area_;
+  FlockBlobsLabeller flock_blobs_;
+  PerceivedCentreLabeller perceived_centre_;
 };
-
-/// Smallest enclosing circle of `points` (Welzl's algorithm, expected linear time with a
-/// deterministic shuffle). Empty input gives radius 0 at the origin.
-Circle minEnclosingCircle(std::span<const Vec2> points);
 
 }  // namespace flockid

@@ -1,0 +1,105 @@
+// Point labelling: PointLabeller's `exact` and `grid` methods on uniform random sheep, for
+// N = 10^3 .. 10^6 at mean neighbour counts k = 4 and 10 (square side sqrt(N * pi / k) * R,
+// so a disc of radius R holds k other sheep on average). Single thread, labels only
+// (PointLabelConfig::geometry = false); one extra row per N adds the flock geometry
+// (centres and Welzl circles) to show what it costs.
+//
+// Every iteration labels the next of several pre-generated point sets (fresh inputs: one set
+// relabelled in a loop would measure the caches, FACTS.md), with one PointLabeller reused
+// throughout, as a shepherd reuses it every control tick; one untimed call per benchmark
+// warms its buffers so that first-touch page faults stay out of the numbers.
+//
+// Names: points/<method>/N/k<degree>[/geometry].
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "flockid/point_labeller.hpp"
+#include "flockid/split_mix.hpp"
+
+namespace {
+
+constexpr double kRange = 1.0;  // m, communication range R
+
+int setsFor(std::int64_t n) { return n <= 10000 ? 16 : n <= 100000 ? 8 : 4; }
+
+// The point sets of one (N, k); only one is held at a time (the benchmarks of one set run
+// back to back; 10^6 points are 16 MB per set).
+const std::vector<std::vector<flockid::Vec2>>& pointSets(std::int64_t n, int degree) {
+  static std::int64_t held_n = -1;
+  static int held_degree = -1;
+  static std::vector<std::vector<flockid::Vec2>> sets;
+  if (held_n != n || held_degree != degree) {
+    sets.clear();
+    const double side = std::sqrt(static_cast<double>(n) * std::numbers::pi / degree) * kRange;
+    for (int s = 0; s < setsFor(n); ++s) {
+      flockid::SplitMix64 rng(flockid::mixSeed(20261213, static_cast<std::uint64_t>(n) * 100 + static_cast<std::uint64_t>(degree),
+                                               static_cast<std::uint64_t>(s)));
+      std::vector<flockid::Vec2> points(static_cast<std::size_t>(n));
+      for (auto& p : points) p = flockid::Vec2{rng.uniform(0.0, side), rng.uniform(0.0, side)};
+      sets.push_back(std::move(points));
+    }
+    held_n = n;
+    held_degree = degree;
+  }
+  return sets;
+}
+
+flockid::PointLabeller& sharedLabeller() {
+  static flockid::PointLabeller labeller;
+  return labeller;
+}
+
+void labelPoints(benchmark::State& state, flockid::Method method, std::int64_t n, int degree, bool geometry) {
+  const auto& sets = pointSets(n, degree);
+  flockid::PointLabelConfig config;
+  config.method = method;
+  config.comm_range = kRange;
+  config.geometry = geometry;
+  flockid::PointLabeller& labeller = sharedLabeller();
+  flockid::PointLabels out;
+  for (const auto& points : sets) labeller.label(points, {}, config, out);  // warm-up, untimed
+  std::size_t next = 0;
+  double flocks = 0;
+  for (auto _ : state) {
+    labeller.label(sets[next], {}, config, out);
+    benchmark::DoNotOptimize(out.flock_of.data());
+    flocks += static_cast<double>(out.flocks.size());
+    next = (next + 1) % sets.size();
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+  state.counters["flocks"] = flocks / static_cast<double>(state.iterations());
+}
+
+void registerAll() {
+  for (std::int64_t n : {1000, 10000, 100000, 1000000}) {
+    for (int degree : {4, 10}) {
+      for (auto [name, method] : {std::pair{"exact", flockid::Method::Exact}, std::pair{"grid", flockid::Method::Grid}}) {
+        const std::string base = std::string("points/") + name + "/" + std::to_string(n) + "/k" + std::to_string(degree);
+        benchmark::RegisterBenchmark(base.c_str(), [=](benchmark::State& s) { labelPoints(s, method, n, degree, false); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+        if (degree == 4 && method == flockid::Method::Exact) {
+          benchmark::RegisterBenchmark((base + "/geometry").c_str(), [=](benchmark::State& s) { labelPoints(s, method, n, degree, true); })
+              ->Unit(benchmark::kMillisecond)
+              ->UseRealTime();
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,55 @@
+#pragma once
+// Exact flock identification on points: the connected components of the radius graph in
+// which two points are neighbours iff their distance is at most the communication range.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "flockid/cell_hash.hpp"
+#include "flockid/cell_index.hpp"
+#include "flockid/types.hpp"
+
+namespace flockid {
+
+/// Connected components of the radius graph, in expected O(N) time.
+///
+/// Neighbour rule (inclusive, as scipy's cKDTree and scikit-learn count it): points a and b
+/// are neighbours iff `(a.x-b.x)*(a.x-b.x) + (a.y-b.y)*(a.y-b.y) <= range*range`, evaluated in
+/// double precision exactly as written. No O(N^2) pair list is ever built: points are
+/// counting-sorted into a uniform grid of cells slightly larger than `range` (so rounding can
+/// never put two neighbours more than one cell apart), and each point is compared only with
+/// the points of its own cell and of the forward half of the 3x3 stencil; union-find joins
+/// them. When the bounding box would need more than 4N + 1024 cells (sheep scattered over a
+/// huge extent) the occupied cells are kept in a flat open-addressing hash instead, which
+/// keeps memory O(N) for any extent.
+///
+/// The object keeps its buffers between calls: steady-state calls allocate nothing.
+class ExactLabeller {
+ public:
+  /// Labels `points` into `labels` (same size): component ids 0..K-1, numbered in order of
+  /// each component's first point. Returns K. `range` in metres, > 0; points finite.
+  /// `index` forces the dense grid or the hash (tests); Auto picks as described above.
+  std::int32_t label(std::span<const Vec2> points, double range, std::span<std::int32_t> labels,
+                     CellIndex index = CellIndex::Auto);
+
+  /// The cell index the last call used (Dense or Sparse; Auto before the first call).
+  CellIndex lastIndex() const { return last_index_; }
+
+ private:
+  void sortIntoCells(std::span<const Vec2> points, std::size_t cells);
+  void joinDense(std::int64_t width, std::int64_t height, double range2);
+  void joinSparse(double range2);
+  std::int32_t canonicalLabels(std::span<std::int32_t> labels);
+
+  CellIndex last_index_ = CellIndex::Auto;
+  std::vector<std::uint32_t> cell_of_;   // per input point: its cell
+  std::vector<std::int32_t> start_;      // per cell: first sorted position (counting sort)
+  std::vector<Vec2> sorted_;             // points in cell order
+  std::vector<std::int32_t> order_;      // sorted position -> input index
+  std::vector<std::int32_t> parent_;     // union-find over sorted positions
+  std::vector<std::int32_t> first_;      // per root: first input index, then canonical id
+  CellHash hash_;                        // occupied cells (sparse path)
+};
+
+}  // namespace flockid

@@ -1,0 +1,113 @@
+#include "flockid/exact_labeller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "point_reference.hpp"
+
+namespace flockid {
+namespace {
+
+std::vector<std::int32_t> labelExact(ExactLabeller& labeller, const std::vector<Vec2>& p, double range,
+                                     CellIndex index = CellIndex::Auto) {
+  std::vector<std::int32_t> labels(p.size(), -7);
+  const std::int32_t k = labeller.label(p, range, labels, index);
+  std::int32_t max_label = -1;
+  for (auto l : labels) max_label = std::max(max_label, l);
+  EXPECT_EQ(k, max_label + 1);
+  return labels;
+}
+
+TEST(ExactLabeller, MatchesBruteForceOnRandomSets) {
+  SplitMix64 rng(42);
+  ExactLabeller labeller;  // reused across every call, as in a simulation
+  for (std::size_t n : {1u, 2u, 3u, 10u, 57u, 200u, 800u}) {
+    for (double degree : {0.5, 2.0, 4.0, 10.0}) {
+      const double range = 0.75;
+      const double side = std::sqrt(static_cast<double>(n) * std::numbers::pi / degree) * range;
+      const auto points = test::uniformPoints(rng, n, side);
+      const auto expected = test::bruteForceExact(points, range);
+      for (CellIndex index : {CellIndex::Auto, CellIndex::Dense, CellIndex::Sparse}) {
+        EXPECT_EQ(labelExact(labeller, points, range, index), expected) << "n=" << n << " degree=" << degree;
+      }
+    }
+  }
+}
+
+TEST(ExactLabeller, MatchesBruteForceOnLatticeTies) {
+  // Lattice spacing == range: every edge-neighbour pair is at exactly R (inclusive), the
+  // diagonal at sqrt(2) R is not; duplicates are frequent.
+  SplitMix64 rng(7);
+  ExactLabeller labeller;
+  for (double step : {1.0, 0.25, 0.375}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const auto points = test::latticePoints(rng, 150, 20, step);
+      const auto expected = test::bruteForceExact(points, step);
+      EXPECT_EQ(labelExact(labeller, points, step), expected);
+      EXPECT_EQ(labelExact(labeller, points, step, CellIndex::Sparse), expected);
+    }
+  }
+}
+
+TEST(ExactLabeller, MatchesBruteForceOnClusters) {
+  SplitMix64 rng(99);
+  ExactLabeller labeller;
+  for (int trial = 0; trial < 30; ++trial) {
+    const auto points = test::clusteredPoints(rng, 400, 6, 100.0, 6.0);
+    const double range = rng.uniform(0.2, 2.0);
+    EXPECT_EQ(labelExact(labeller, points, range), test::bruteForceExact(points, range));
+  }
+}
+
+TEST(ExactLabeller, HugeExtentUsesTheHashAndStaysExact) {
+  // Two clusters 1e12 m apart: a dense grid would need ~1e24 cells.
+  SplitMix64 rng(3);
+  auto points = test::uniformPoints(rng, 300, 10.0);
+  for (std::size_t i = 0; i < 150; ++i) points[i].x += 1e12;
+  ExactLabeller labeller;
+  const auto labels = labelExact(labeller, points, 1.0);
+  EXPECT_EQ(labeller.lastIndex(), CellIndex::Sparse);
+  EXPECT_EQ(labels, test::bruteForceExact(points, 1.0));
+}
+
+TEST(ExactLabeller, ExtremeCoordinatesDoNotOverflow) {
+  // max - min overflows a double here; the labeller halves everything instead.
+  const std::vector<Vec2> points{{-1e308, 0.0}, {1e308, 0.0}, {1e308, 0.5}, {-1e308, 2.0}};
+  ExactLabeller labeller;
+  EXPECT_EQ(labelExact(labeller, points, 1.0), (std::vector<std::int32_t>{0, 1, 1, 2}));
+}
+
+TEST(ExactLabeller, DistanceExactlyRangeIsANeighbour) {
+  // 3-4-5 triangles: exact in binary, so the test is on the inclusive bound itself.
+  ExactLabeller labeller;
+  EXPECT_EQ(labelExact(labeller, {{0, 0}, {3, 4}}, 5.0), (std::vector<std::int32_t>{0, 0}));
+  EXPECT_EQ(labelExact(labeller, {{0, 0}, {3, std::nextafter(4.0, 5.0)}}, 5.0),
+            (std::vector<std::int32_t>{0, 1}));
+  EXPECT_EQ(labelExact(labeller, {{0.75, 0}, {0, 1}}, 1.25), (std::vector<std::int32_t>{0, 0}));
+  // Along an axis, and chained: 0 - 1 - 2 - 3 each exactly R apart.
+  EXPECT_EQ(labelExact(labeller, {{0, 0}, {0.5, 0}, {1.0, 0}, {1.5, 0}, {2.5, 0}}, 0.5),
+            (std::vector<std::int32_t>{0, 0, 0, 0, 1}));
+}
+
+TEST(ExactLabeller, EdgeCases) {
+  ExactLabeller labeller;
+  EXPECT_TRUE(labelExact(labeller, {}, 1.0).empty());
+  EXPECT_EQ(labelExact(labeller, {{5, 5}}, 1.0), (std::vector<std::int32_t>{0}));
+  // Duplicates are at distance 0.
+  EXPECT_EQ(labelExact(labeller, {{1, 1}, {1, 1}, {9, 9}, {1, 1}}, 0.1),
+            (std::vector<std::int32_t>{0, 0, 1, 0}));
+  // Collinear points along x only (a 1-cell-high grid), and along y only.
+  EXPECT_EQ(labelExact(labeller, {{0, 0}, {1, 0}, {3, 0}, {2, 0}, {10, 0}}, 1.0),
+            (std::vector<std::int32_t>{0, 0, 0, 0, 1}));
+  EXPECT_EQ(labelExact(labeller, {{0, 10}, {0, 0}, {0, 1}}, 1.0), (std::vector<std::int32_t>{0, 1, 1}));
+  // Components are numbered by first point, whatever their position.
+  EXPECT_EQ(labelExact(labeller, {{50, 50}, {0, 0}, {50.5, 50}, {0.5, 0}}, 1.0),
+            (std::vector<std::int32_t>{0, 1, 0, 1}));
+}
+
+}  // namespace
+}  // namespace flockid
