@@ -1,3 +1,18 @@
 # Google Benchmark programs; scripts/bench.sh runs them and writes bench/RESULTS.md.
+
+# Grid labelling; OpenCV's connectedComponents joins as the peer when libopencv-dev is
+# installed (optional, benchmarks only: scripts/setup.sh --bench).
+find_package(OpenCV QUIET COMPONENTS core imgproc)
+herdsim_add_bench(bench_grid_labelling SOURCES grid_labelling_bench.cpp DEPS flockid behaviors)
+if(OpenCV_FOUND)
+  target_link_libraries(bench_grid_labelling PRIVATE ${OpenCV_LIBS})
+  target_compile_definitions(bench_grid_labelling PRIVATE HERDSIM_HAVE_OPENCV=1)
+endif()
+
 # Point labelling (PointLabeller exact and grid), N = 10^3..10^6, mean degree 4 and 10.
 herdsim_add_bench(bench_point_labelling SOURCES point_labelling_bench.cpp DEPS flockid)
+
+# Sweep throughput (runs/min) with -j 1 and -j 2: real `herdsim run` child processes.
+herdsim_add_bench(bench_sweep SOURCES sweep_bench.cpp DEPS sim)
+target_compile_definitions(bench_sweep PRIVATE HERDSIM_BIN_PATH="$<TARGET_FILE:herdsim>")
+add_dependencies(bench_sweep herdsim)

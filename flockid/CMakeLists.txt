@@ -11,4 +11,6 @@ herdsim_add_library(flockid
     src/perceived_centre.cpp
     src/point_labeller.cpp
     src/scene_generator.cpp
+    src/grid_run_scan.cpp
+    src/grid_two_pass.cpp
 )
