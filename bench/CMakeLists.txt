@@ -11,8 +11,3 @@ endif()
 
 # Point labelling (PointLabeller exact and grid), N = 10^3..10^6, mean degree 4 and 10.
 herdsim_add_bench(bench_point_labelling SOURCES point_labelling_bench.cpp DEPS flockid)
-
-# Sweep throughput (runs/min) with -j 1 and -j 2: real `herdsim run` child processes.
-herdsim_add_bench(bench_sweep SOURCES sweep_bench.cpp DEPS sim)
-target_compile_definitions(bench_sweep PRIVATE HERDSIM_BIN_PATH="$<TARGET_FILE:herdsim>")
-add_dependencies(bench_sweep herdsim)
