@@ -4,8 +4,7 @@ namespace herdsim::app {
 
 // One line per subcommand, in the order `herdsim --help` lists them.
 void registerCommands(CLI::App& app, int& exit_code) {
-  (void)app;
-  (void)exit_code;
+  registerLabel(app, exit_code);
 }
 
 }  // namespace herdsim::app

@@ -2,3 +2,4 @@
 add_subdirectory(sim)
 add_subdirectory(behaviors)
 add_subdirectory(flockid)
+add_subdirectory(app)
