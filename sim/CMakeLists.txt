@@ -5,6 +5,15 @@ find_package(PNG REQUIRED)
 herdsim_add_library(sim
   SOURCES
     src/atomic_file.cpp
+    src/arena.cpp
+    src/behaviour_dispatch.cpp
+    src/bitmap_boxes.cpp
+    src/identify_flocks.cpp
+    src/placement.cpp
+    src/sensors.cpp
+    src/spatial_hash.cpp
+    src/static_geometry.cpp
+    src/world.cpp
     src/image_io.cpp
     src/npy.cpp
   DEPS behaviors flockid

@@ -12,7 +12,8 @@
 //                 ranger (N rays; robots and static geometry).
 //   2. identify   the shepherds' flock identification (flockid) on what they saw, every
 //                 flockid.every ticks (individual view: one labelling per shepherd; shared:
-//                 one labelling of the union of the views, every shepherd an observer).
+//                 one labelling of the union of the views, every shepherd an observer),
+//                 then stable flock ids per view (behaviors::FlockIdentifier).
 //   3. behaviours one controller call per robot (sheep: wander | strombom; shepherds:
 //                 goto | herd | strombom), in robot order, giving (v, omega) commands.
 //   4. apply      commands become wheel-speed targets: v_L,R = v -/+ omega*b/2, saturated
@@ -34,7 +35,9 @@
 #include <span>
 #include <vector>
 
+#include "behaviors/flock_tracker.hpp"
 #include "behaviors/observation.hpp"
+#include "behaviors/shepherd_mode.hpp"
 #include "flockid/point_labeller.hpp"
 #include "flockid/types.hpp"
 #include "sim/scenario.hpp"
@@ -59,6 +62,9 @@ struct IdentifyView {
   std::vector<flockid::Vec2> positions;       ///< m, observed (possibly noisy) positions given to flockid
   std::vector<flockid::Observer> observers;   ///< the observers given to flockid
   flockid::PointLabels labels;                ///< flockid's result; labels.flock_of parallels positions
+  /// The same flocks with ids kept stable across ticks (behaviors::FlockTracker), in
+  /// flockid's canonical order: flocks[k] is labels.flocks[k].
+  std::vector<behaviors::TrackedFlock> flocks;
 };
 
 /// Result of the identify phase: one view per shepherd (individual) or a single view
@@ -143,10 +149,13 @@ class World {
   const Identification& identification() const;
 
   /// The current state as plain values for render/ and recording: arena, obstacles, map,
-  /// goal, robots, and the identified flocks (for several individual views: the first
-  /// shepherd's). `with_actual` also fills flocks_actual (costs actualFlocks()); otherwise
+  /// goal, robots with shepherd modes, and the identified flocks with their stable ids
+  /// (for several individual views: the first shepherd's). `with_actual` also fills flocks_actual (costs actualFlocks()); otherwise
   /// it is -1.
   Snapshot snapshot(bool with_actual = true) const;
+
+  /// What each shepherd (0..H-1) did in the last behaviours phase (Idle before the first).
+  std::span<const behaviors::ShepherdMode> shepherdModes() const;
 
   /// Last ranger scan of robot `robot` (empty ranges when it has no ranger). Valid until
   /// the next controlTick().
@@ -170,5 +179,10 @@ class World {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// The flockid configuration the identify phase runs with for `scenario` (method, comm
+/// range, cell size, connectivity; body radius = the sheep's robot radius). Replays of
+/// recorded observations (`herdsim compare`) label with exactly this.
+flockid::PointLabelConfig labelConfig(const Scenario& scenario);
 
 }  // namespace sim

@@ -1,0 +1,144 @@
+#include "sim/spatial_hash.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace sim {
+
+namespace {
+
+bool closer(const HashHit& a, const HashHit& b) {
+  return a.distance2 < b.distance2 || (a.distance2 == b.distance2 && a.index < b.index);
+}
+
+}  // namespace
+
+int SpatialHash::cellX(double x) const {
+  const double c = std::floor((x - min_x_) * inv_cell_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
+}
+
+int SpatialHash::cellY(double y) const {
+  const double c = std::floor((y - min_y_) * inv_cell_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
+}
+
+void SpatialHash::build(std::span<const flockid::Vec2> points, double cell_size) {
+  assert(cell_size > 0.0);
+  points_ = points;
+  const std::size_t n = points.size();
+  if (n == 0) {
+    nx_ = ny_ = 0;
+    start_.assign(1, 0);
+    order_.clear();
+    cell_of_.clear();
+    return;
+  }
+  double max_x = points[0].x, max_y = points[0].y;
+  min_x_ = points[0].x;
+  min_y_ = points[0].y;
+  for (const auto& p : points) {
+    assert(std::isfinite(p.x) && std::isfinite(p.y));
+    min_x_ = std::min(min_x_, p.x);
+    min_y_ = std::min(min_y_, p.y);
+    max_x = std::max(max_x, p.x);
+    max_y = std::max(max_y, p.y);
+  }
+  // Cap the cell count near 4 per point: a sparse or spread-out set gets coarser cells.
+  const double cap = 4.0 * static_cast<double>(n) + 16.0;
+  cell_ = cell_size;
+  for (;;) {
+    const double cx = std::floor((max_x - min_x_) / cell_) + 1.0;
+    const double cy = std::floor((max_y - min_y_) / cell_) + 1.0;
+    if (cx * cy <= cap) {
+      nx_ = static_cast<int>(cx);
+      ny_ = static_cast<int>(cy);
+      break;
+    }
+    cell_ *= 2.0;
+  }
+  inv_cell_ = 1.0 / cell_;
+
+  // Counting sort of the points by row-major cell index.
+  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  start_.assign(cells + 1, 0);
+  cell_of_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t c = cellY(points[i].y) * nx_ + cellX(points[i].x);
+    cell_of_[i] = c;
+    ++start_[static_cast<std::size_t>(c) + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  order_.resize(n);
+  std::vector<std::int32_t>& fill = fill_;
+  fill.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    order_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[i])]++)] =
+        static_cast<std::int32_t>(i);
+  }
+}
+
+void SpatialHash::withinRadius(flockid::Vec2 centre, double radius, std::int32_t exclude,
+                               std::vector<HashHit>& out) const {
+  out.clear();
+  forEachWithin(centre, radius, [&](std::int32_t i, double d2) {
+    if (i != exclude) out.push_back({i, d2});
+  });
+  std::sort(out.begin(), out.end(), closer);
+}
+
+void SpatialHash::kNearest(flockid::Vec2 centre, int k, std::int32_t exclude,
+                           std::vector<HashHit>& out) const {
+  out.clear();
+  if (k <= 0 || points_.empty()) return;
+  const std::size_t want = static_cast<std::size_t>(k);
+  auto& heap = heap_;  // max-heap under `closer`: the worst kept hit on top
+  heap.clear();
+  const int cx = cellX(centre.x), cy = cellY(centre.y);
+  auto visit = [&](int x, int y) {
+    const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
+    for (std::int32_t slot = start_[c], end = start_[c + 1]; slot < end; ++slot) {
+      const std::int32_t i = order_[static_cast<std::size_t>(slot)];
+      if (i == exclude) continue;
+      const double dx = points_[static_cast<std::size_t>(i)].x - centre.x;
+      const double dy = points_[static_cast<std::size_t>(i)].y - centre.y;
+      const HashHit hit{i, dx * dx + dy * dy};
+      if (heap.size() < want) {
+        heap.push_back(hit);
+        std::push_heap(heap.begin(), heap.end(), closer);
+      } else if (closer(hit, heap.front())) {
+        std::pop_heap(heap.begin(), heap.end(), closer);
+        heap.back() = hit;
+        std::push_heap(heap.begin(), heap.end(), closer);
+      }
+    }
+  };
+  const double slack = 1e-9 * cell_;  // floor() rounding at cell borders
+  for (int r = 0;; ++r) {
+    const int y0 = std::max(cy - r, 0), y1 = std::min(cy + r, ny_ - 1);
+    const int x0 = std::max(cx - r, 0), x1 = std::min(cx + r, nx_ - 1);
+    for (int y = y0; y <= y1; ++y) {
+      if (y == cy - r || y == cy + r) {
+        for (int x = x0; x <= x1; ++x) visit(x, y);
+      } else {
+        if (cx - r >= 0) visit(cx - r, y);
+        if (cx + r < nx_) visit(cx + r, y);
+      }
+    }
+    // Distance from `centre` to the nearest cell not yet searched.
+    double bound = std::numeric_limits<double>::infinity();
+    if (cx - r > 0) bound = std::min(bound, centre.x - (min_x_ + (cx - r) * cell_));
+    if (cx + r < nx_ - 1) bound = std::min(bound, min_x_ + (cx + r + 1) * cell_ - centre.x);
+    if (cy - r > 0) bound = std::min(bound, centre.y - (min_y_ + (cy - r) * cell_));
+    if (cy + r < ny_ - 1) bound = std::min(bound, min_y_ + (cy + r + 1) * cell_ - centre.y);
+    if (bound == std::numeric_limits<double>::infinity()) break;  // whole grid searched
+    bound = std::max(0.0, bound - slack);
+    if (heap.size() == want && heap.front().distance2 < bound * bound) break;
+  }
+  out.assign(heap.begin(), heap.end());
+  std::sort(out.begin(), out.end(), closer);
+}
+
+}  // namespace sim

@@ -1,0 +1,139 @@
+#pragma once
+// World's state behind the pimpl, shared by the source files that implement its phases.
+
+#include <box2d/box2d.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "behaviors/flock_identifier.hpp"
+#include "behaviors/observation.hpp"
+#include "behaviors/shepherd_mode.hpp"
+#include "behaviors/shepherd_team.hpp"
+#include "behaviors/strombom_sheep.hpp"
+#include "behaviors/occupancy_grid.hpp"
+#include "behaviors/random.hpp"
+#include "flockid/point_labeller.hpp"
+#include "sim/drive.hpp"
+#include "sim/snapshot.hpp"
+#include "sim/spatial_hash.hpp"
+#include "sim/world.hpp"
+#include "static_geometry.hpp"
+
+namespace sim {
+
+/// One differential-drive robot.
+struct Robot {
+  b2Body* body = nullptr;
+  bool sheep = true;
+  double radius = 0.2;         // m
+  WheelLimits limits;
+  WheelSpeeds wheels;          // m/s, current
+  WheelSpeeds targets;         // m/s, set by the apply phase
+  const RangerConfig* ranger = nullptr;
+  behaviors::Rng sense_rng;    // sensor noise
+  behaviors::Rng behavior_rng; // the behaviour's own draws
+};
+
+/// A list of Seen per robot, stored flat (CSR): items of robot i are
+/// items[offsets[i] .. offsets[i+1]).
+struct SeenLists {
+  std::vector<behaviors::Seen> items;
+  std::vector<std::size_t> offsets;
+  void clear(std::size_t robots) {
+    items.clear();
+    offsets.assign(1, 0);
+    offsets.reserve(robots + 1);
+  }
+  void close() { offsets.push_back(items.size()); }
+  std::span<const behaviors::Seen> of(std::size_t i) const {
+    return {items.data() + offsets[i], offsets[i + 1] - offsets[i]};
+  }
+};
+
+struct World::Impl {
+  Scenario scenario;
+  int sheep_count = 0;
+  int shepherd_count = 0;
+  int substeps = 6;           // physics steps per control tick
+  double physics_dt = 1.0 / 60.0;
+  double control_dt = 0.1;
+  std::int64_t tick_limit = 0;  // the time limit in control ticks
+
+  std::unique_ptr<b2World> world;
+  StaticGeometry statics;
+  std::vector<Robot> robots;
+  behaviors::GoalRegion goal;
+  behaviors::OccupancyGrid planner_grid;  // static obstacles for shepherd path planning
+
+  std::int64_t tick = 0;
+  int in_goal = 0;
+  Outcome outcome = Outcome::Running;
+  std::vector<behaviors::Pose> poses;
+  std::vector<flockid::Vec2> velocities;
+
+  // Sense phase outputs, valid until the next tick.
+  std::vector<flockid::Vec2> sheep_positions;
+  std::vector<flockid::Vec2> shepherd_positions;
+  SpatialHash sheep_hash;
+  SpatialHash shepherd_hash;
+  std::vector<double> ranges;             // every robot's rays, flat
+  std::vector<std::size_t> range_offsets; // robots + 1
+  SeenLists sheep_neighbours;             // per sheep
+  SeenLists sheep_shepherds;              // per sheep: shepherds within the detection radius
+  SeenLists shepherd_sheep;               // per shepherd: sheep in vision
+  SeenLists shepherd_shepherds;           // per shepherd: other shepherds in vision
+  std::vector<HashHit> hits;              // scratch
+  std::vector<flockid::Circle> candidates; // scratch: robots near a ranger
+
+  // Identify phase.
+  std::vector<behaviors::FlockIdentifier> identifiers;  // one per view
+  Identification identification;
+  std::vector<std::int32_t> seen_by;  // scratch: per sheep, first view slot that has it
+
+  // Behaviours and apply phases.
+  std::vector<behaviors::DriveCommand> commands;
+  CommandHook hook;
+  std::vector<behaviors::StrombomSheepState> sheep_states;  // per sheep (strombom)
+  std::vector<behaviors::ShepherdMode> modes;               // per shepherd
+  behaviors::ShepherdTeam team;                             // herd
+  std::vector<behaviors::ShepherdObservation> shepherd_observations;
+  std::vector<std::span<const behaviors::TrackedFlock>> shepherd_flocks;
+
+  // Ground truth, computed on demand.
+  mutable flockid::PointLabeller truth_labeller;
+  mutable flockid::PointLabels truth;
+  mutable std::int64_t truth_tick = -1;
+
+  // For snapshots.
+  std::vector<SnapshotObstacle> snapshot_obstacles;
+  std::shared_ptr<const SnapshotMap> snapshot_map;
+
+  void sense();
+  void identify();
+  void behave();
+  void applyCommands();
+  void physics();
+  void updateState();
+};
+
+/// flockid configuration of the identify phase, and of the ground truth (Exact).
+flockid::PointLabelConfig labelConfig(const Scenario& scenario);
+flockid::PointLabelConfig truthConfig(const Scenario& scenario);
+
+/// Builds walls, obstacles and the bitmap map into `world`; fills the snapshot parts.
+/// Throws std::runtime_error naming the key on a bad obstacle or unreadable map.
+void buildArena(b2World& world, const Scenario& scenario,
+                std::vector<SnapshotObstacle>& obstacles, std::shared_ptr<const SnapshotMap>& map);
+
+/// Rasterises the static geometry over the arena for shepherd path planning (a cell is
+/// blocked when a static fixture overlaps it), inflated by `robot_radius`.
+behaviors::OccupancyGrid plannerGrid(const StaticGeometry& statics, const Scenario& scenario,
+                                     double robot_radius);
+
+/// Start poses of the sheep then the shepherds, per sheep.placement and shepherds.start.
+/// Throws std::runtime_error naming the key when they cannot be placed.
+std::vector<behaviors::Pose> placeRobots(const Scenario& scenario, const StaticGeometry& statics);
+
+}  // namespace sim

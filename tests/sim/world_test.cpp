@@ -1,0 +1,265 @@
+// World construction (placement), goal and termination, identify phase, determinism.
+
+#include "sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "world_test_support.hpp"
+
+namespace sim {
+namespace {
+
+std::string errorOf(const Scenario& s) {
+  try {
+    World world(s);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+bool startsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+
+/// Every pair of robots apart, every robot inside the arena and clear of `box`.
+void expectValidPlacement(const World& world, const Scenario& s, const ObstacleConfig* box) {
+  const auto poses = world.poses();
+  for (std::size_t a = 0; a < poses.size(); ++a) {
+    const double ra = world.robotRadius(static_cast<int>(a));
+    EXPECT_GE(poses[a].x, ra);
+    EXPECT_GE(poses[a].y, ra);
+    EXPECT_LE(poses[a].x, s.world.size.x - ra);
+    EXPECT_LE(poses[a].y, s.world.size.y - ra);
+    if (box != nullptr) {
+      const double dx = std::max(std::abs(poses[a].x - box->centre.x) - box->size.x / 2, 0.0);
+      const double dy = std::max(std::abs(poses[a].y - box->centre.y) - box->size.y / 2, 0.0);
+      EXPECT_GE(std::hypot(dx, dy), ra) << "robot " << a << " touches the obstacle";
+    }
+    for (std::size_t b = a + 1; b < poses.size(); ++b)
+      ASSERT_GE(std::hypot(poses[a].x - poses[b].x, poses[a].y - poses[b].y),
+                ra + world.robotRadius(static_cast<int>(b)))
+          << a << " and " << b;
+  }
+}
+
+TEST(Placement, UniformAndClustersAvoidOverlapsAndObstacles) {
+  Scenario s = testing::smallArena({});
+  ObstacleConfig box;
+  box.type = ObstacleShape::Rectangle;
+  box.centre = {10.0, 10.0};
+  box.size = {6.0, 6.0};
+  s.world.obstacles = {box};
+  s.shepherds.count = 2;
+  s.sheep.count = 300;
+  s.sheep.placement.type = PlacementType::Uniform;
+  s.sheep.placement.min = {0.0, 0.0};
+  s.sheep.placement.max = {20.0, 20.0};
+  {
+    World world(s);
+    expectValidPlacement(world, s, &box);
+  }
+  s.sheep.placement.type = PlacementType::Clusters;
+  s.sheep.placement.clusters = {{{10.0, 10.0}, 1.0, 100}, {{3.0, 3.0}, 0.0, 200}};  // both too tight
+  {
+    World world(s);
+    expectValidPlacement(world, s, &box);
+  }
+}
+
+TEST(Placement, ImpossiblePlacementsNameTheKey) {
+  Scenario s = testing::smallArena({});
+  s.sheep.count = 5000;
+  s.sheep.placement.type = PlacementType::Uniform;
+  EXPECT_TRUE(startsWith(errorOf(s), "sheep.count: 5000 sheep")) << errorOf(s);
+
+  ObstacleConfig box;
+  box.centre = {5.0, 5.0};
+  box.size = {2.0, 2.0};
+  Scenario list = testing::smallArena({{2.0, 2.0}, {5.2, 5.0}});
+  list.world.obstacles = {box};
+  EXPECT_TRUE(startsWith(errorOf(list), "sheep.placement.positions[1]: ")) << errorOf(list);
+  list.sheep.placement.positions = {{2.0, 2.0}, {2.1, 2.0}};
+  EXPECT_NE(errorOf(list).find("overlaps sheep 0"), std::string::npos) << errorOf(list);
+  list.sheep.placement.positions = {{2.0, 2.0}, {25.0, 2.0}};
+  EXPECT_NE(errorOf(list).find("not inside the arena"), std::string::npos);
+
+  Scenario herd = testing::smallArena({});
+  herd.world.obstacles = {box};
+  herd.shepherds.count = 1;
+  herd.shepherds.start = {{5.0, 5.5, 0.0}};
+  EXPECT_TRUE(startsWith(errorOf(herd), "shepherds.start[0]: ")) << errorOf(herd);
+
+  Scenario clusters = testing::smallArena({});
+  clusters.sheep.count = 3;
+  clusters.sheep.placement.type = PlacementType::Clusters;
+  clusters.sheep.placement.clusters = {{{5.0, 5.0}, 1.0, 2}};
+  EXPECT_TRUE(startsWith(errorOf(clusters), "sheep.placement.clusters: ")) << errorOf(clusters);
+
+  Scenario poly = testing::smallArena({});
+  ObstacleConfig bad;
+  bad.type = ObstacleShape::Polygon;
+  bad.points = {{0, 0}, {2, 2}, {2, 0}, {0, 2}};  // self-intersecting
+  poly.world.obstacles = {box, bad};
+  EXPECT_TRUE(startsWith(errorOf(poly), "world.obstacles[1].points: ")) << errorOf(poly);
+}
+
+TEST(Goal, FractionAndTimeLimitEndTheRun) {
+  Scenario s = testing::smallArena({{18.0, 18.0}, {17.5, 18.5}, {5.0, 5.0}});  // 2 of 3 in the goal
+  s.run.time_limit = 1.0;
+  s.run.goal_fraction = 0.6;
+  {
+    World world(s);
+    EXPECT_EQ(world.sheepInGoal(), 2);
+    EXPECT_TRUE(world.done());
+    EXPECT_EQ(world.outcome(), Outcome::GoalReached);
+  }
+  s.run.goal_fraction = 1.0;
+  World world(s);
+  testing::driveAll(world, {});
+  for (int t = 0; t < 9; ++t) {
+    EXPECT_FALSE(world.done()) << t;
+    world.controlTick();
+  }
+  EXPECT_FALSE(world.done());
+  world.controlTick();  // tick 10: 1 s
+  EXPECT_NEAR(world.time(), 1.0, 1e-12);
+  EXPECT_EQ(world.outcome(), Outcome::TimeLimit);
+}
+
+TEST(Goal, DrivingTheLastSheepInEndsTheRun) {
+  Scenario s = testing::smallArena({{18.0, 18.0}, {14.0, 18.0}});
+  s.goal.shape = GoalShape::Rectangle;
+  s.goal.centre = {18.0, 18.0};
+  s.goal.size = {3.0, 3.0};  // x in [16.5, 19.5]
+  World world(s);
+  world.setPose(1, {14.0, 18.0, 0.0});
+  EXPECT_EQ(world.sheepInGoal(), 1);
+  testing::drive(world, {{0.0, 0.0}, {0.5, 0.0}});
+  int ticks = 0;
+  while (!world.done() && ticks < 200) {
+    world.controlTick();
+    ++ticks;
+  }
+  EXPECT_EQ(world.outcome(), Outcome::GoalReached);
+  EXPECT_GE(world.poses()[1].x, 16.5);
+  EXPECT_LT(world.poses()[1].x, 16.5 + 0.5 * 0.1 + 1e-6);  // stopped the tick it got in
+}
+
+TEST(Identify, IndividualAndSharedViews) {
+  // Two groups of three sheep 0.6 m apart; each shepherd sees one group.
+  Scenario s = testing::smallArena({{4.0, 4.0}, {4.6, 4.0}, {15.0, 15.0}, {4.0, 4.6}, {15.6, 15.0}, {15.0, 15.6}});
+  s.shepherds.count = 2;
+  s.shepherds.start = {{2.0, 2.0, 0.0}, {17.0, 17.0, 0.0}};
+  s.shepherds.vision_radius = 4.0;
+  s.flockid.comm_range = 1.0;
+  s.flockid.method = flockid::Method::Exact;
+  s.flockid.every = 2;
+  World world(s);
+  testing::driveAll(world, {});
+  auto report = world.controlTick();
+  EXPECT_TRUE(report.identified);
+  ASSERT_EQ(report.identification->views.size(), 2u);
+  const IdentifyView& first = report.identification->views[0];
+  EXPECT_EQ(first.shepherds, std::vector<std::int32_t>{0});
+  EXPECT_EQ(first.sheep_ids, (std::vector<std::int32_t>{0, 1, 3}));
+  ASSERT_EQ(first.observers.size(), 1u);
+  EXPECT_NEAR(first.observers[0].position.x, 2.0, 1e-6);
+  EXPECT_EQ(first.labels.flocks.size(), 1u);
+  EXPECT_EQ(first.flocks.size(), 1u);
+  EXPECT_EQ(report.identification->views[1].sheep_ids, (std::vector<std::int32_t>{2, 4, 5}));
+  report = world.controlTick();
+  EXPECT_FALSE(report.identified);
+  EXPECT_EQ(report.identification->tick, 0);
+  EXPECT_EQ(world.actualFlocks().flocks.size(), 2u);
+
+  s.shepherds.view = ViewSharing::Shared;
+  World shared(s);
+  testing::driveAll(shared, {});
+  report = shared.controlTick();
+  ASSERT_EQ(report.identification->views.size(), 1u);
+  const IdentifyView& view = report.identification->views[0];
+  EXPECT_EQ(view.shepherds, (std::vector<std::int32_t>{0, 1}));
+  EXPECT_EQ(view.sheep_ids, (std::vector<std::int32_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(view.observers.size(), 2u);
+  EXPECT_EQ(view.labels.flocks.size(), 2u);
+  const Snapshot snap = shared.snapshot();
+  EXPECT_EQ(snap.flocks_identified, 2);
+  EXPECT_EQ(snap.flocks_actual, 2);
+  EXPECT_EQ(snap.sheep[0].flock, snap.sheep[3].flock);
+  EXPECT_NE(snap.sheep[0].flock, snap.sheep[2].flock);
+  EXPECT_EQ(snap.shepherds.size(), 2u);
+}
+
+/// Hash after `ticks` ticks of a scenario with every source of randomness on.
+std::vector<std::uint64_t> hashes(std::uint64_t seed, int ticks, behaviors::SheepBehavior sheep,
+                                  behaviors::ShepherdBehavior shepherds) {
+  Scenario s = testing::smallArena({});
+  s.sheep.count = 80;
+  s.sheep.placement.type = PlacementType::Uniform;
+  s.sheep.placement.min = {1.0, 1.0};
+  s.sheep.placement.max = {19.0, 19.0};
+  s.sheep.behavior = sheep;
+  s.sheep.ranger.rays = 8;
+  s.sheep.ranger.noise = 0.02;
+  s.shepherds.count = 2;
+  s.shepherds.behavior = shepherds;
+  s.shepherds.vision_noise = 0.05;
+  s.shepherds.ranger.rays = 8;
+  ObstacleConfig box;
+  box.centre = {10.0, 10.0};
+  box.size = {2.0, 1.0};
+  s.world.obstacles = {box};
+  s.run.seed = seed;
+  World world(s);
+  std::vector<std::uint64_t> out;
+  for (int t = 0; t < ticks; ++t) {
+    world.controlTick();
+    out.push_back(world.stateHash());
+  }
+  return out;
+}
+
+TEST(Determinism, SameSeedSameStatesDifferentSeedDifferentStates) {
+  using behaviors::SheepBehavior, behaviors::ShepherdBehavior;
+  const std::pair<SheepBehavior, ShepherdBehavior> cases[] = {{SheepBehavior::Wander, ShepherdBehavior::Goto},
+                                                              {SheepBehavior::Strombom, ShepherdBehavior::Strombom},
+                                                              {SheepBehavior::Strombom, ShepherdBehavior::Herd}};
+  for (const auto& [sheep, shepherds] : cases) {
+    const auto a = hashes(42, 60, sheep, shepherds), b = hashes(42, 60, sheep, shepherds);
+    const auto c = hashes(43, 60, sheep, shepherds);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a.back(), c.back());
+    EXPECT_NE(a.front(), a.back());  // the robots moved
+  }
+}
+
+TEST(Snapshot, DescribesTheWorld) {
+  Scenario s = testing::smallArena({{3.0, 3.0}, {18.0, 18.0}});
+  ObstacleConfig disc;
+  disc.type = ObstacleShape::Circle;
+  disc.centre = {10.0, 10.0};
+  disc.radius = 2.0;
+  s.world.obstacles = {disc};
+  s.shepherds.count = 1;
+  World world(s);
+  const Snapshot snap = world.snapshot(false);
+  EXPECT_EQ(snap.arena_size, (flockid::Vec2{20.0, 20.0}));
+  ASSERT_EQ(snap.obstacles.size(), 1u);
+  EXPECT_EQ(snap.obstacles[0].shape, SnapshotObstacle::Shape::Circle);
+  EXPECT_EQ(snap.obstacles[0].radius, 2.0);
+  ASSERT_EQ(snap.sheep.size(), 2u);
+  EXPECT_FALSE(snap.sheep[0].in_goal);
+  EXPECT_TRUE(snap.sheep[1].in_goal);
+  EXPECT_EQ(snap.sheep_in_goal, 1);
+  EXPECT_EQ(snap.flocks_actual, -1);
+  ASSERT_EQ(snap.shepherds.size(), 1u);
+  EXPECT_NEAR(snap.shepherds[0].position.y, s.shepherds.robot.radius + 0.3, 1e-6);  // default start
+  EXPECT_NEAR(snap.shepherds[0].heading, std::numbers::pi / 2, 1e-6);
+}
+
+}  // namespace
+}  // namespace sim
