@@ -6,7 +6,10 @@ const std::vector<TrackedFlock>& FlockIdentifier::identify(std::span<const std::
                                                            std::span<const Vec2> positions,
                                                            std::span<const flockid::Observer> observers,
                                                            const flockid::PointLabelConfig& config) {
-  labeller_.label(positions, observers, config, labels_);
+  // The behaviours need every flock's centre and enclosing circle.
+  flockid::PointLabelConfig with_geometry = config;
+  with_geometry.geometry = true;
+  labeller_.label(positions, observers, with_geometry, labels_);
   return tracker_.update(sheep_ids, positions, labels_);
 }
 

@@ -9,3 +9,4 @@ herdsim_add_test(behaviors_path_planner_test SOURCES path_planner_test.cpp DEPS 
 herdsim_add_test(behaviors_formation_test SOURCES formation_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_shepherd_team_test SOURCES shepherd_team_test.cpp DEPS behaviors)
 herdsim_add_test(behaviors_herding_kinematic_test SOURCES herding_kinematic_test.cpp DEPS behaviors)
+herdsim_add_test(behaviors_flock_identifier_test SOURCES flock_identifier_test.cpp DEPS behaviors)

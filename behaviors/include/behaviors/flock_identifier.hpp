@@ -17,7 +17,8 @@ class FlockIdentifier {
  public:
   /// Labels `positions` (sheep `sheep_ids[i]` at `positions[i]`, m) as seen by `observers`
   /// (empty: every sheep observed) with `config`, then matches the flocks to the previous
-  /// call's. Returns the tracked flocks (valid until the next call).
+  /// call's. Returns the tracked flocks (valid until the next call). Geometry is always
+  /// computed (config.geometry is overridden): the behaviours need centres and circles.
   const std::vector<TrackedFlock>& identify(std::span<const std::int32_t> sheep_ids,
                                             std::span<const Vec2> positions,
                                             std::span<const flockid::Observer> observers,
