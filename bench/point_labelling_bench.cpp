@@ -12,6 +12,7 @@
 // Names: points/<method>/N/k<degree>[/geometry].
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -75,6 +76,10 @@ void labelPoints(benchmark::State& state, flockid::Method method, std::int64_t n
   state.counters["flocks"] = flocks / static_cast<double>(state.iterations());
 }
 
+// With --benchmark_repetitions, the fastest repetition: on a shared, noisy machine the
+// minimum is the most repeatable statistic (as YACCLAB keeps it).
+double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+
 void registerAll() {
   for (std::int64_t n : {1000, 10000, 100000, 1000000}) {
     for (int degree : {4, 10}) {
@@ -82,11 +87,13 @@ void registerAll() {
         const std::string base = std::string("points/") + name + "/" + std::to_string(n) + "/k" + std::to_string(degree);
         benchmark::RegisterBenchmark(base.c_str(), [=](benchmark::State& s) { labelPoints(s, method, n, degree, false); })
             ->Unit(benchmark::kMillisecond)
-            ->UseRealTime();
+            ->UseRealTime()
+            ->ComputeStatistics("min", minimum);
         if (degree == 4 && method == flockid::Method::Exact) {
           benchmark::RegisterBenchmark((base + "/geometry").c_str(), [=](benchmark::State& s) { labelPoints(s, method, n, degree, true); })
               ->Unit(benchmark::kMillisecond)
-              ->UseRealTime();
+              ->UseRealTime()
+              ->ComputeStatistics("min", minimum);
         }
       }
     }

@@ -24,6 +24,11 @@ namespace flockid {
 /// huge extent) the occupied cells are kept in a flat open-addressing hash instead, which
 /// keeps memory O(N) for any extent.
 ///
+/// Cost: O(N + cells) plus the pair tests, which grow with the square of each cell's
+/// occupancy: expected O(N) for sheep of bounded density (bodies that do not overlap,
+/// uniform scatter), but quadratic when very many points share a few cells (for example
+/// 10^5 duplicates of one position).
+///
 /// The object keeps its buffers between calls: steady-state calls allocate nothing.
 class ExactLabeller {
  public:
