@@ -11,3 +11,6 @@ endif()
 
 # Point labelling (PointLabeller exact and grid), N = 10^3..10^6, mean degree 4 and 10.
 herdsim_add_bench(bench_point_labelling SOURCES point_labelling_bench.cpp DEPS flockid)
+
+# World ticks/s and real-time factor for 100 / 1,000 / 10,000 robots, sensors on.
+herdsim_add_bench(bench_world SOURCES world_bench.cpp DEPS sim)

@@ -8,6 +8,7 @@ herdsim_add_library(sim
     src/arena.cpp
     src/behaviour_dispatch.cpp
     src/bitmap_boxes.cpp
+    src/box2d_timer.cpp
     src/identify_flocks.cpp
     src/placement.cpp
     src/sensors.cpp

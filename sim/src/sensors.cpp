@@ -35,15 +35,25 @@ void World::Impl::sense() {
   for (std::size_t h = 0; h < H; ++h) shepherd_positions[h] = poses[S + h].position();
   const double repulsion = model.metres(model.ra);
   const double detection = model.metres(model.rs);
-  sheep_hash.build(sheep_positions, std::max(4.0 * scenario.sheep.robot.radius, repulsion));
+  // Cells of about two sheep at uniform density (but no smaller than two bodies or the
+  // repulsion radius): k-nearest queries then search a few rings, radius queries few points.
+  const double spread_cell = S > 0 ? 1.4 * std::sqrt(scenario.world.size.x * scenario.world.size.y / static_cast<double>(S)) : 1.0;
+  sheep_hash.build(sheep_positions, std::max({4.0 * scenario.sheep.robot.radius, repulsion, spread_cell}));
   shepherd_hash.build(shepherd_positions, std::max(detection, 1.0));
 
   // Neighbours: the n_nearest nearest sheep, and every sheep within the repulsion radius
-  // when that holds more; shepherds within the detection radius.
+  // when that holds more; shepherds within the detection radius. Only the Strömbom model
+  // uses them; wandering sheep get empty lists.
   sheep_neighbours.clear(S);
   sheep_shepherds.clear(S);
   const int k = model.n_nearest;
+  const bool neighbours = scenario.sheep.behavior == behaviors::SheepBehavior::Strombom;
   for (std::size_t i = 0; i < S; ++i) {
+    if (!neighbours) {
+      sheep_neighbours.close();
+      sheep_shepherds.close();
+      continue;
+    }
     const auto self = static_cast<std::int32_t>(i);
     sheep_hash.kNearest(sheep_positions[i], k, self, hits);
     if (static_cast<int>(hits.size()) == k && hits.back().distance2 <= repulsion * repulsion)

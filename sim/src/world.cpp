@@ -41,6 +41,7 @@ World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
   w.control_dt = 1.0 / s.world.control_hz;
   w.tick_limit = static_cast<std::int64_t>(std::ceil(s.run.time_limit * s.world.control_hz - 1e-9));
 
+  linkQuietBox2dTimer();
   w.world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   // Continuous collision made crowded steps ~9x slower (FACTS.md); robots move ~1-2 cm per
   // step against radii of decimetres and walls a metre thick, so nothing tunnels without it.

@@ -118,6 +118,9 @@ struct World::Impl {
   void updateState();
 };
 
+/// Does nothing; referencing it links box2d_timer.cpp (Box2D's profiling timer, silenced).
+void linkQuietBox2dTimer();
+
 /// flockid configuration of the identify phase, and of the ground truth (Exact).
 flockid::PointLabelConfig labelConfig(const Scenario& scenario);
 flockid::PointLabelConfig truthConfig(const Scenario& scenario);
