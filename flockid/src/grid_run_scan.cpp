@@ -218,19 +218,25 @@ int runScan(const std::uint8_t* grid, int width, int height, std::int32_t* label
     // The runs of both rows that share a group are one component. Each run above is looked
     // up once and folded into its group's root; cur runs then take their group's root. The
     // forest is not written while it is being read: links between two different roots are
-    // only recorded and made after the row, so the lookups never wait on a store.
+    // only recorded and made after the row, so the lookups never wait on a store. The runs
+    // above of one group are consecutive, so the fold runs in a register and group_root is
+    // only stored to (a load there could wait on, or be squashed by, the previous store).
     const int group_count = groupBits<kEight>(occ, prev_occ, words, groups, group_prefix);
     for (int g = 0; g <= group_count; ++g) group_root[g] = kNoRoot;
     int link_count = 0;
+    std::int32_t group = 0;
+    std::int32_t acc = kNoRoot;
     for (std::int32_t j = row_base[y - 1] + 1; j < next; ++j) {
       const std::int32_t g = countBefore(groups, group_prefix, run_start[j] + 1);
       std::int32_t r = parent[parent[j]];
       if (parent[r] != r) [[unlikely]] r = findRoot(parent, r);
-      const std::int32_t acc = group_root[g];
+      const bool same_group = g == group;
       links[2 * link_count] = acc;
       links[2 * link_count + 1] = r;
-      link_count += acc != kNoRoot && acc != r;
-      group_root[g] = std::min(acc, r);
+      link_count += same_group & (acc != r);
+      acc = selectBranchFree(same_group, std::min(acc, r), r);
+      group = g;
+      group_root[g] = acc;
     }
     for (std::int32_t id = next; id < next + n; ++id) {
       const std::int32_t root = group_root[countBefore(groups, group_prefix, run_start[id] + 1)];

@@ -21,6 +21,13 @@
 
 namespace flockid::detail {
 
+/// `condition ? a : b` computed with masks: compilers turn a plain ?: on unpredictable data
+/// into a branch too often, and on random grids such branches are what the scan costs.
+inline std::int32_t selectBranchFree(bool condition, std::int32_t a, std::int32_t b) {
+  const std::int32_t mask = -static_cast<std::int32_t>(condition);
+  return (a & mask) | (b & ~mask);
+}
+
 /// Root of `i` with path halving. Roots are always the smallest label of their set, so
 /// parent[i] <= i holds throughout.
 inline std::int32_t findRoot(std::int32_t* parent, std::int32_t i) {
@@ -65,7 +72,7 @@ inline int flattenForest(std::int32_t* parent, std::int32_t last) {
     const std::int32_t p = parent[i];
     const bool is_root = p == i;
     count += is_root;
-    parent[i] = is_root ? count : parent[p];
+    parent[i] = selectBranchFree(is_root, count, parent[p]);
   }
   return count;
 }
