@@ -14,3 +14,6 @@ herdsim_add_bench(bench_point_labelling SOURCES point_labelling_bench.cpp DEPS f
 
 # World ticks/s and real-time factor for 100 / 1,000 / 10,000 robots, sensors on.
 herdsim_add_bench(bench_world SOURCES world_bench.cpp DEPS sim)
+
+# Off-screen rendering and PNG frame export (render only, encode only, whole export).
+herdsim_add_bench(bench_render SOURCES render_bench.cpp DEPS render)

@@ -2,4 +2,5 @@
 add_subdirectory(sim)
 add_subdirectory(behaviors)
 add_subdirectory(flockid)
+add_subdirectory(render)
 add_subdirectory(app)

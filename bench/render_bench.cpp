@@ -1,0 +1,159 @@
+// Off-screen rendering and frame export: render only, PNG encode only, and the whole export
+// (render on this thread, encode + write on the exporter's thread) in frames/s, at 800x800
+// and 1920x1080 for 100, 1,000 and 10,000 robots.
+//
+// Scenes: N sheep uniformly spread over a square arena whose side grows with sqrt(N) (about
+// 2.25 m^2 per sheep, at least 40 m), in 8 identified flocks with enclosing circles, 5% of
+// them unseen, 4 shepherds with vision circles and steering points. Every frame moves the
+// sheep a little so the encoder sees fresh pixels.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+#include "render/frame_exporter.hpp"
+#include "render/png_io.hpp"
+#include "render/renderer.hpp"
+
+namespace {
+
+// A small deterministic generator (splitmix64), so the scenes are the same on every run.
+struct SplitMix {
+  std::uint64_t state;
+  double uniform() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  }
+};
+
+sim::Snapshot makeSwarm(int robots) {
+  sim::Snapshot s;
+  const double side = std::max(40.0, 1.5 * std::sqrt(static_cast<double>(robots)));
+  s.arena_size = {side, side};
+  s.goal = {false, {0.1 * side, 0.1 * side}, 0, {0.08 * side, 0.08 * side}};
+  SplitMix rng{42};
+  const int shepherds = 4, sheep = robots - shepherds;
+  for (int i = 0; i < sheep; ++i) {
+    sim::SnapshotSheep sh;
+    sh.position = {side * (0.05 + 0.9 * rng.uniform()), side * (0.05 + 0.9 * rng.uniform())};
+    sh.heading = 6.283 * rng.uniform();
+    sh.radius = 0.2;
+    // Flocks by octant of the arena; a few unseen.
+    const int fx = static_cast<int>(4 * sh.position.x / side), fy = static_cast<int>(2 * sh.position.y / side);
+    sh.flock = rng.uniform() < 0.05 ? flockid::kUnseen : fy * 4 + fx;
+    s.sheep.push_back(sh);
+  }
+  for (int f = 0; f < 8; ++f) {
+    const flockid::Vec2 c{side * ((f % 4) + 0.5) / 4, side * ((f / 4) + 0.5) / 2};
+    s.flocks.push_back({f, sheep / 8, c, c, side / 5});
+  }
+  for (int i = 0; i < shepherds; ++i) {
+    sim::SnapshotShepherd sh;
+    sh.position = {side * (0.2 + 0.2 * i), side * 0.03};
+    sh.heading = 1.57;
+    sh.vision_radius = side / 4;
+    s.shepherds.push_back(sh);
+    s.markers.push_back({sim::SnapshotMarker::Kind::SteeringPoint, {sh.position.x, side * 0.2}, i});
+  }
+  s.flocks_identified = 8;
+  s.flocks_actual = 8;
+  return s;
+}
+
+void jiggle(sim::Snapshot& s, std::int64_t frame) {
+  s.tick = frame;
+  s.time = frame * 0.1;
+  for (std::size_t i = 0; i < s.sheep.size(); ++i) {
+    s.sheep[i].position.x += 0.02 * std::sin(0.1 * static_cast<double>(frame) + static_cast<double>(i));
+    s.sheep[i].position.y += 0.02 * std::cos(0.1 * static_cast<double>(frame) + static_cast<double>(i));
+  }
+}
+
+render::RenderOptions options(const benchmark::State& state) {
+  render::RenderOptions o;
+  o.width = static_cast<int>(state.range(0));
+  o.height = static_cast<int>(state.range(1));
+  return o;
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (auto [w, h] : {std::pair{800, 800}, std::pair{1920, 1080}})
+    for (int robots : {100, 1000, 10000}) b->Args({w, h, robots});
+  b->ArgNames({"w", "h", "robots"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+// Render only: draw and read back into RGB.
+void BM_Render(benchmark::State& state) {
+  render::Renderer renderer(options(state));
+  sim::Snapshot s = makeSwarm(static_cast<int>(state.range(2)));
+  render::Image image;
+  renderer.render(s, image);  // first frame pays for shader compilation
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    jiggle(s, ++frame);
+    renderer.render(s, image);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Render)->Apply(sizes);
+
+// Encode only: PNG (zlib level 1, filter NONE) of a rendered frame into memory.
+void BM_Encode(benchmark::State& state) {
+  render::Renderer renderer(options(state));
+  sim::Snapshot s = makeSwarm(static_cast<int>(state.range(2)));
+  std::vector<render::Image> frames(8);
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    jiggle(s, static_cast<std::int64_t>(k));
+    renderer.render(s, frames[k]);
+  }
+  std::vector<std::uint8_t> bytes;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    render::encodePng(frames[k++ % frames.size()], render::PngOptions{}, bytes);
+    benchmark::DoNotOptimize(bytes.data());
+  }
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["KiB"] = static_cast<double>(bytes.size()) / 1024.0;
+}
+BENCHMARK(BM_Encode)->Apply(sizes);
+
+// The whole export: 40 frames per iteration (39 timed) through a FrameExporter (render here, encode and
+// write PNGs on its thread, queue of 4), including the final flush; no overview.
+void BM_Export(benchmark::State& state) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("herdsim_bench_render_" + std::to_string(::getpid()));
+  render::FrameExportOptions o;
+  o.dir = dir;
+  o.render = options(state);
+  o.overview = false;
+  sim::Snapshot s = makeSwarm(static_cast<int>(state.range(2)));
+  const int frames = 40;
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto exporter = std::make_unique<render::FrameExporter>(o);
+    jiggle(s, ++frame);
+    exporter->add(s);  // the first frame pays for shader compilation: not timed
+    state.ResumeTiming();
+    for (int k = 1; k < frames; ++k) {
+      jiggle(s, ++frame);
+      exporter->add(s);
+    }
+    exporter->close();
+  }
+  fs::remove_all(dir);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * (frames - 1), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Export)->Apply(sizes);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,101 @@
+#pragma once
+// Frame export while a run simulates: each frame is rendered on the calling (simulation)
+// thread, then PNG-encoded and written on one background thread, so simulating and encoding
+// overlap on two cores. The queue between them is bounded and blocks the producer when full:
+// no frame is ever dropped. Frames go to DIR/frames/frame_000000.png, ... (temp file +
+// rename, so only complete PNGs ever carry the name); close() writes DIR/overview.png.
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "render/contact_sheet.hpp"
+#include "render/image.hpp"
+#include "render/png_io.hpp"
+#include "render/renderer.hpp"
+#include "render/trails.hpp"
+#include "render/video_writer.hpp"
+#include "sim/snapshot.hpp"
+
+namespace render {
+
+/// What a frame exporter writes.
+struct FrameExportOptions {
+  std::filesystem::path dir;           ///< run directory; frames go to dir/frames/
+  RenderOptions render;                ///< frame size and overlays
+  PngOptions png;                      ///< PNG compression (level 1, filter NONE by default)
+  bool write_frames = true;            ///< write PNG frames (and the overview)
+  std::size_t queue_capacity = 4;      ///< frames waiting for the encoder, >= 1
+  int trail_length = 0;                ///< frames of trail per robot (0: no trails)
+  std::filesystem::path video;         ///< H.264 video to write through ffmpeg (empty: none)
+  double video_fps = 10.0;             ///< frames/s of the video (control_hz / every)
+  bool overview = true;                ///< write dir/overview.png at close()
+  ContactSheetOptions overview_layout; ///< grid of the overview
+};
+
+/// Renders snapshots and writes them as numbered PNG frames (and optionally a video).
+class FrameExporter {
+ public:
+  /// Creates dir/frames, the renderer (OSMesa context) and the encoder thread, and starts
+  /// ffmpeg when a video is asked for. Throws std::runtime_error when any of that fails.
+  explicit FrameExporter(FrameExportOptions options);
+  /// Calls close(); errors there are printed to stderr, since destructors must not throw.
+  ~FrameExporter();
+  FrameExporter(const FrameExporter&) = delete;
+  FrameExporter& operator=(const FrameExporter&) = delete;
+
+  /// Renders `snapshot` as the next frame and queues it for encoding; blocks while the
+  /// queue is full. Rethrows an error the encoder thread hit (disk full, ffmpeg gone).
+  void add(const sim::Snapshot& snapshot);
+  /// Waits until every queued frame is written, stops the encoder, finishes the video and
+  /// writes the overview. Idempotent. Rethrows an encoder error.
+  void close();
+
+  /// Frames added so far.
+  std::int64_t frames() const { return next_index_; }
+  /// Path of frame `index` (dir/frames/frame_NNNNNN.png).
+  std::filesystem::path framePath(std::int64_t index) const;
+  /// Path of the overview (dir/overview.png).
+  std::filesystem::path overviewPath() const { return options_.dir / "overview.png"; }
+  /// The renderer's OpenGL version and driver.
+  const std::string& glInfo() const { return renderer_.glInfo(); }
+  /// The renderer (for its camera, options).
+  const Renderer& renderer() const { return renderer_; }
+  /// Seconds spent so far rendering on the caller's thread, and encoding+writing on the
+  /// encoder thread (the latter complete after close()).
+  double renderSeconds() const { return render_seconds_; }
+  double encodeSeconds() const;
+
+ private:
+  struct Job {
+    std::int64_t index = 0;
+    Image image;
+  };
+  void encodeLoop();
+
+  FrameExportOptions options_;
+  Renderer renderer_;
+  std::unique_ptr<Trails> trails_;
+  std::unique_ptr<VideoWriter> video_;
+  std::int64_t next_index_ = 0;
+  double render_seconds_ = 0;
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> queue_;          // rendered, waiting for the encoder
+  std::vector<Image> spare_;       // encoded images, reused by the next render
+  bool stopping_ = false;
+  bool closed_ = false;
+  std::exception_ptr error_;
+  double encode_seconds_ = 0;
+  std::thread encoder_;
+};
+
+}  // namespace render

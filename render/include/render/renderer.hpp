@@ -1,0 +1,75 @@
+#pragma once
+// The off-screen renderer: draws a sim::Snapshot into an RGB image with OpenGL 4.5 core on
+// Mesa's OSMesa (llvmpipe), no X server, no window, no GPU.
+//
+// Every round thing and every box is one instance of a single quad drawn by one instanced
+// draw call per layer; the fragment shader cuts the shape from its signed distance and
+// anti-aliases the edge over one pixel, so 10,000 robots cost a few milliseconds.
+//
+// Layers, bottom to top: outside colour, arena floor, goal fill, vision discs, bitmap map,
+// obstacles, walls, goal outline, trails, links, vision circles, flock circles, sheep,
+// shepherd-to-marker lines, markers, shepherds, flock centres; then the status bar (text
+// line and scale bar) above the world.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "render/camera.hpp"
+#include "render/image.hpp"
+#include "render/trails.hpp"
+#include "sim/snapshot.hpp"
+
+namespace render {
+
+/// The DejaVu Sans file Debian's fonts-dejavu-core installs.
+inline constexpr const char* kDefaultFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+/// What a frame shows and how large it is.
+struct RenderOptions {
+  int width = 800;                 ///< px
+  int height = 800;                ///< px
+  std::optional<ViewRect> view;    ///< world rectangle to show; default: arenaView(arena)
+  bool status_line = true;         ///< text line: time, tick, flocks, sheep in goal
+  bool scale_bar = true;           ///< scale bar in the status bar
+  bool vision = true;              ///< shepherds' vision radius as a faint circle
+  bool flocks = true;              ///< identified flocks' centres and enclosing circles
+  bool markers = true;             ///< steering points and line-up targets
+  bool links = true;               ///< links between sheep (when the snapshot has any)
+  bool trails = true;              ///< trails (when render() is given any)
+  std::filesystem::path font = kDefaultFont;  ///< TrueType font of the status line
+};
+
+/// The status line of a frame, e.g. "t 12.3 s   tick 123   flocks 3 / 4   in goal 17 / 50".
+std::string statusLine(const sim::Snapshot& snapshot);
+
+/// Draws snapshots with one OSMesa context. Use it from one thread only.
+class Renderer {
+ public:
+  /// Creates the context, compiles the shaders and rasterises the font. Throws
+  /// std::runtime_error with the reason if any of that fails (no OSMesa context, missing font).
+  explicit Renderer(const RenderOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws `snapshot` (and `trails` if given and enabled) into `out`, resized to the frame.
+  void render(const sim::Snapshot& snapshot, Image& out, const Trails* trails = nullptr);
+  /// Draws into an image owned by the renderer, valid until the next call.
+  const Image& render(const sim::Snapshot& snapshot, const Trails* trails = nullptr);
+
+  /// The camera used for `snapshot` (it depends on the arena size unless a view is set).
+  Camera camera(const sim::Snapshot& snapshot) const;
+  /// Height of the status bar at the top of the frame, px (0 when neither text nor scale bar).
+  int statusBarHeight() const;
+  /// "OpenGL 4.5 (Core Profile) Mesa ..., llvmpipe (...)", as the driver reports it.
+  const std::string& glInfo() const;
+  const RenderOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace render

@@ -1,0 +1,175 @@
+#include "render/png_io.hpp"
+
+#include <png.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace render {
+
+namespace {
+
+// libpng reports errors by calling a handler that must not return. Ours records the message
+// and longjmps back to the setjmp in one of the small C-style functions below, which hold
+// no objects with destructors, so no C++ frame is ever skipped.
+struct ErrorState {
+  char message[256] = "unknown error";
+};
+
+[[noreturn]] void onPngError(png_structp png, png_const_charp message) {
+  auto* state = static_cast<ErrorState*>(png_get_error_ptr(png));
+  std::snprintf(state->message, sizeof state->message, "%s", message);
+  png_longjmp(png, 1);
+}
+void onPngWarning(png_structp, png_const_charp) {}
+
+void appendBytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  bool ok = true;
+  try {
+    out->insert(out->end(), data, data + length);
+  } catch (const std::bad_alloc&) {
+    ok = false;
+  }
+  if (!ok) png_error(png, "out of memory");
+}
+void flushNothing(png_structp) {}
+
+bool encodeRows(png_structp png, png_infop info, const Image& image, const PngOptions& options) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, options.level);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, options.adaptive_filter ? PNG_ALL_FILTERS : PNG_FILTER_NONE);
+  png_write_info(png, info);
+  const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;
+  for (int y = 0; y < image.height; ++y)
+    png_write_row(png, const_cast<png_bytep>(image.rgb.data() + row_bytes * static_cast<std::size_t>(y)));
+  png_write_end(png, nullptr);
+  return true;
+}
+
+// Reads the header and sets up conversion to 8-bit grey (1 channel) or RGB (3 channels).
+bool decodeHeader(png_structp png, png_infop info, std::FILE* file, bool grey, png_uint_32* width,
+                  png_uint_32* height, std::size_t* row_bytes) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_read_info(png, info);
+  const png_byte colour = png_get_color_type(png, info);
+  const png_byte depth = png_get_bit_depth(png, info);
+  if (depth == 16) png_set_strip_16(png);
+  if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if ((colour == PNG_COLOR_TYPE_GRAY || colour == PNG_COLOR_TYPE_GRAY_ALPHA) && depth < 8)
+    png_set_expand_gray_1_2_4_to_8(png);
+  if ((colour & PNG_COLOR_MASK_ALPHA) || png_get_valid(png, info, PNG_INFO_tRNS)) png_set_strip_alpha(png);
+  const bool is_colour = (colour & PNG_COLOR_MASK_COLOR) || colour == PNG_COLOR_TYPE_PALETTE;
+  if (grey && is_colour) png_set_rgb_to_gray_fixed(png, 1, -1, -1);
+  if (!grey && !is_colour) png_set_gray_to_rgb(png);
+  png_read_update_info(png, info);
+  *width = png_get_image_width(png, info);
+  *height = png_get_image_height(png, info);
+  *row_bytes = png_get_rowbytes(png, info);
+  return true;
+}
+
+bool decodeRows(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, nullptr);
+  return true;
+}
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+std::vector<std::uint8_t> decode(const std::filesystem::path& path, bool grey, int& width, int& height) {
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
+  ErrorState state;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  struct Guard {
+    png_structp* png;
+    png_infop* info;
+    ~Guard() { png_destroy_read_struct(png, info, nullptr); }
+  } guard{&png, &info};
+  if (!png || !info) throw std::runtime_error(path.string() + ": libpng: cannot allocate a reader");
+  png_uint_32 w = 0, h = 0;
+  std::size_t row_bytes = 0;
+  if (!decodeHeader(png, info, file.get(), grey, &w, &h, &row_bytes))
+    throw std::runtime_error(path.string() + ": not a readable PNG: " + state.message);
+  const std::size_t channels = grey ? 1 : 3;
+  if (row_bytes != static_cast<std::size_t>(w) * channels)
+    throw std::runtime_error(path.string() + ": unexpected row size after conversion");
+  std::vector<std::uint8_t> pixels(row_bytes * h);
+  std::vector<png_bytep> rows(h);
+  for (png_uint_32 y = 0; y < h; ++y) rows[y] = pixels.data() + row_bytes * y;
+  if (!decodeRows(png, rows.data())) throw std::runtime_error(path.string() + ": corrupt PNG: " + state.message);
+  width = static_cast<int>(w);
+  height = static_cast<int>(h);
+  return pixels;
+}
+
+}  // namespace
+
+void encodePng(const Image& image, const PngOptions& options, std::vector<std::uint8_t>& out) {
+  out.clear();
+  ErrorState state;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &state, onPngError, onPngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  struct Guard {
+    png_structp* png;
+    png_infop* info;
+    ~Guard() { png_destroy_write_struct(png, info); }
+  } guard{&png, &info};
+  if (!png || !info) throw std::runtime_error("libpng: cannot allocate a writer");
+  png_set_write_fn(png, &out, appendBytes, flushNothing);
+  if (!encodeRows(png, info, image, options)) throw std::runtime_error(std::string("libpng: ") + state.message);
+}
+
+void writeFileReplacing(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot open for writing: " + std::strerror(errno));
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error(tmp.string() + ": write failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error(path.string() + ": cannot rename the temporary file into place: " + ec.message());
+  }
+}
+
+void writePng(const std::filesystem::path& path, const Image& image, const PngOptions& options) {
+  std::vector<std::uint8_t> bytes;
+  encodePng(image, options, bytes);
+  writeFileReplacing(path, bytes);
+}
+
+Image readPng(const std::filesystem::path& path) {
+  Image image;
+  image.rgb = decode(path, false, image.width, image.height);
+  return image;
+}
+
+std::vector<std::uint8_t> readPngGrey(const std::filesystem::path& path, int& width, int& height) {
+  return decode(path, true, width, height);
+}
+
+}  // namespace render

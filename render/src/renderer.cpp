@@ -1,0 +1,657 @@
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "font_atlas.hpp"
+#include "gl.hpp"
+#include "gl_context.hpp"
+#include "render/palette.hpp"
+
+namespace render {
+
+namespace {
+
+// Shape kinds understood by the fragment shader.
+enum Kind : int { kDisc = 0, kRing = 1, kBox = 2, kBoxRing = 3, kTriangle = 4, kGlyph = 5, kMap = 6 };
+constexpr int kKinds = 7;
+constexpr int kRingSegments = 96;  // quads per ring strip (see the vertex shader)
+
+// One instance of the shared quad: 16 floats, matching the vertex attributes below.
+struct Instance {
+  float cx, cy, hx, hy;     // centre and half extents (world m, or px for the status bar)
+  float angle, kind, p0, p1;// rotation (rad), Kind, shape parameters (see the shader)
+  float r, g, b, a;         // colour, 0..1
+  float u0, v0, u1, v1;     // texture rectangle (glyphs, map)
+};
+static_assert(sizeof(Instance) == 16 * sizeof(float));
+
+// Both shaders are compiled once per Kind with `#define KIND n` after the version line, so
+// the branches on the kind fold away: llvmpipe would otherwise run every branch per pixel.
+constexpr const char* kVertexShader = R"(
+layout(location = 0) in vec4 a_geom;
+layout(location = 1) in vec4 a_shape;
+layout(location = 2) in vec4 a_colour;
+layout(location = 3) in vec4 a_uv;
+uniform vec4 u_transform;  // ndc = position * xy + zw
+uniform float u_pixel;     // units of position per pixel
+out vec2 v_local;
+out vec2 v_uv;
+flat out vec4 v_shape;
+flat out vec2 v_half;
+flat out vec4 v_colour;
+void main() {
+  vec2 corner = vec2((gl_VertexID & 1) != 0 ? 1.0 : -1.0, (gl_VertexID & 2) != 0 ? 1.0 : -1.0);
+  const int kind = KIND;
+#if KIND == 1
+  // Rings are a strip of RING_SEGMENTS quads around the band, not a quad over the whole
+  // disc: a large circle would otherwise shade every pixel inside it. Outer vertices sit on
+  // the circumscribed polygon of the band's outer edge, inner ones on its inner edge.
+  int k = gl_VertexID / 2;
+  float band = a_shape.z + 1.5 * u_pixel;
+  float angle = 6.28318530718 * float(k) / float(RING_SEGMENTS);
+  float radius = (gl_VertexID & 1) != 0 ? (a_geom.z + band) / cos(3.14159265359 / float(RING_SEGMENTS))
+                                        : max(a_geom.z - band, 0.0);
+  vec2 local = radius * vec2(cos(angle), sin(angle));
+#else
+  // Shapes cut by distance get a margin so the anti-aliased edge fits inside the quad;
+  // box outlines also reach half their line width (a_shape.z) beyond their edge.
+  float margin = (kind == 5 || kind == 6) ? 0.0 : 1.5 * u_pixel;
+  if (kind == 3) margin += a_shape.z;
+  vec2 local = corner * (a_geom.zw + margin);
+#endif
+  float s = sin(a_shape.x), c = cos(a_shape.x);
+  vec2 position = a_geom.xy + vec2(c * local.x - s * local.y, s * local.x + c * local.y);
+  gl_Position = vec4(position * u_transform.xy + u_transform.zw, 0.0, 1.0);
+  v_local = local;
+  v_uv = mix(a_uv.xy, a_uv.zw, corner * 0.5 + 0.5);
+  v_shape = a_shape;
+  v_half = a_geom.zw;
+  v_colour = a_colour;
+}
+)";
+
+// p0/p1 by kind: disc, box and triangle: outline width (units) and the factor that darkens
+// the fill into the outline colour; ring and box ring: half the line width; map: threshold.
+constexpr const char* kFragmentShader = R"(
+in vec2 v_local;
+in vec2 v_uv;
+flat in vec4 v_shape;
+flat in vec2 v_half;
+flat in vec4 v_colour;
+uniform float u_pixel;
+uniform sampler2D u_atlas;
+uniform sampler2D u_map;
+out vec4 frag;
+float sdBox(vec2 p, vec2 b) {
+  vec2 q = abs(p) - b;
+  return length(max(q, 0.0)) + min(max(q.x, q.y), 0.0);
+}
+// Signed distance to a triangle (Inigo Quilez, "2D distance functions").
+float sdTriangle(vec2 p, vec2 p0, vec2 p1, vec2 p2) {
+  vec2 e0 = p1 - p0, e1 = p2 - p1, e2 = p0 - p2;
+  vec2 v0 = p - p0, v1 = p - p1, v2 = p - p2;
+  vec2 pq0 = v0 - e0 * clamp(dot(v0, e0) / dot(e0, e0), 0.0, 1.0);
+  vec2 pq1 = v1 - e1 * clamp(dot(v1, e1) / dot(e1, e1), 0.0, 1.0);
+  vec2 pq2 = v2 - e2 * clamp(dot(v2, e2) / dot(e2, e2), 0.0, 1.0);
+  float s = sign(e0.x * e2.y - e0.y * e2.x);
+  vec2 d = min(min(vec2(dot(pq0, pq0), s * (v0.x * e0.y - v0.y * e0.x)),
+                   vec2(dot(pq1, pq1), s * (v1.x * e1.y - v1.y * e1.x))),
+               vec2(dot(pq2, pq2), s * (v2.x * e2.y - v2.y * e2.x)));
+  return -sqrt(d.x) * sign(d.y);
+}
+void main() {
+  const int kind = KIND;
+  if (kind == 5) {
+    float coverage = texture(u_atlas, v_uv).r;
+    if (coverage <= 0.0) discard;
+    frag = vec4(v_colour.rgb, v_colour.a * coverage);
+    return;
+  }
+  if (kind == 6) {
+    ivec2 size = textureSize(u_map, 0);
+    ivec2 texel = clamp(ivec2(floor(v_uv * vec2(size))), ivec2(0), size - 1);
+    if (texelFetch(u_map, texel, 0).r * 255.0 >= v_shape.z) discard;
+    frag = v_colour;
+    return;
+  }
+  float outline = v_shape.z;
+  float d;
+  if (kind == 0) {
+    d = length(v_local) - v_half.x;
+  } else if (kind == 1) {
+    d = abs(length(v_local) - v_half.x) - outline;
+    outline = 0.0;
+  } else if (kind == 2) {
+    d = sdBox(v_local, v_half);
+  } else if (kind == 3) {
+    d = abs(sdBox(v_local, v_half)) - outline;
+    outline = 0.0;
+  } else {
+    float r = v_half.x;
+    d = sdTriangle(v_local, vec2(r, 0.0), vec2(-0.7 * r, 0.65 * r), vec2(-0.7 * r, -0.65 * r));
+  }
+  float coverage = clamp(0.5 - d / u_pixel, 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  vec3 rgb = v_colour.rgb;
+  if (outline > 0.0) {
+    float inside = clamp(0.5 - (d + outline) / u_pixel, 0.0, 1.0);
+    rgb = mix(rgb * v_shape.w, rgb, inside);
+  }
+  frag = vec4(rgb, v_colour.a * coverage);
+}
+)";
+
+constexpr const char* kFillVertexShader = R"(
+layout(location = 0) in vec2 a_position;
+uniform vec4 u_transform;
+void main() { gl_Position = vec4(a_position * u_transform.xy + u_transform.zw, 0.0, 1.0); }
+)";
+
+constexpr const char* kFillFragmentShader = R"(
+uniform vec4 u_colour;
+out vec4 frag;
+void main() { frag = u_colour; }
+)";
+
+GLuint compileShader(GLenum type, const char* source, const char* prefix) {
+  const GLuint shader = glCreateShader(type);
+  const char* parts[] = {prefix, source};
+  glShaderSource(shader, 2, parts, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    throw std::runtime_error(std::string("render: shader does not compile: ") + log);
+  }
+  return shader;
+}
+
+GLuint linkProgram(const char* vertex, const char* fragment, const std::string& prefix) {
+  const GLuint vs = compileShader(GL_VERTEX_SHADER, vertex, prefix.c_str());
+  const GLuint fs = compileShader(GL_FRAGMENT_SHADER, fragment, prefix.c_str());
+  const GLuint program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    glDeleteProgram(program);
+    throw std::runtime_error(std::string("render: shaders do not link: ") + log);
+  }
+  return program;
+}
+
+struct Colour {
+  float r, g, b, a;
+};
+Colour colour(Rgb c, float alpha = 1.0f) { return {c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, alpha}; }
+
+// Scale-bar lengths are 1, 2 or 5 times a power of ten metres.
+double niceLength(double target) {
+  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= target) return m * decade;
+  return decade;
+}
+
+std::string formatLength(double metres) {
+  char buf[32];
+  if (metres >= 1000) std::snprintf(buf, sizeof buf, "%g km", metres / 1000);
+  else if (metres >= 1) std::snprintf(buf, sizeof buf, "%g m", metres);
+  else std::snprintf(buf, sizeof buf, "%g cm", metres * 100);
+  return buf;
+}
+
+// Collects the instances of one frame; layers are contiguous ranges drawn in order.
+class Batch {
+ public:
+  std::vector<Instance> items;
+
+  void disc(flockid::Vec2 c, double r, Colour col, double outline = 0, float shade = 1) {
+    push(c, r, r, 0, kDisc, outline, shade, col);
+  }
+  void ring(flockid::Vec2 c, double r, double half_width, Colour col) {
+    push(c, r, r, 0, kRing, half_width, 0, col);
+  }
+  void box(flockid::Vec2 c, flockid::Vec2 half, double angle, Colour col, double outline = 0, float shade = 1) {
+    push(c, half.x, half.y, angle, kBox, outline, shade, col);
+  }
+  void boxRing(flockid::Vec2 c, flockid::Vec2 half, double angle, double half_width, Colour col) {
+    push(c, half.x, half.y, angle, kBoxRing, half_width, 0, col);
+  }
+  void triangle(flockid::Vec2 c, double r, double angle, Colour col, double outline, float shade) {
+    push(c, r, r, angle, kTriangle, outline, shade, col);
+  }
+  // A straight line of the given width between two points (butt ends).
+  void segment(flockid::Vec2 a, flockid::Vec2 b, double width, Colour col) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len = std::hypot(dx, dy);
+    if (len <= 0) return;
+    box({(a.x + b.x) / 2, (a.y + b.y) / 2}, {len / 2, width / 2}, std::atan2(dy, dx), col);
+  }
+  void textured(flockid::Vec2 c, flockid::Vec2 half, Kind kind, float param, Colour col, float u0, float v0,
+                float u1, float v1) {
+    push(c, half.x, half.y, 0, kind, param, 0, col);
+    Instance& i = items.back();
+    i.u0 = u0;
+    i.v0 = v0;
+    i.u1 = u1;
+    i.v1 = v1;
+  }
+
+ private:
+  void push(flockid::Vec2 c, double hx, double hy, double angle, Kind kind, double p0, double p1, Colour col) {
+    items.push_back({static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(hx),
+                     static_cast<float>(hy), static_cast<float>(angle), static_cast<float>(kind),
+                     static_cast<float>(p0), static_cast<float>(p1), col.r, col.g, col.b, col.a, 0, 0, 0, 0});
+  }
+};
+
+}  // namespace
+
+std::string statusLine(const sim::Snapshot& s) {
+  char buf[256];
+  const std::string actual = s.flocks_actual >= 0 ? std::to_string(s.flocks_actual) : std::string("?");
+  std::snprintf(buf, sizeof buf, "t %.1f s    tick %lld    flocks %d / %s    in goal %d / %zu", s.time,
+                static_cast<long long>(s.tick), s.flocks_identified, actual.c_str(), s.sheep_in_goal,
+                s.sheep.size());
+  return buf;
+}
+
+struct Renderer::Impl {
+  RenderOptions options;
+  GlContext context;
+  FontAtlas font;
+  int bar_height = 0;
+  double unit = 1;  // px: line widths and marker sizes scale with the frame
+  // One program per Kind, with its uniform locations.
+  struct ShapeProgram {
+    GLuint id = 0;
+    GLint transform = -1, pixel = -1;
+  };
+  std::array<ShapeProgram, kKinds> programs;
+  GLuint fill_program = 0;
+  GLuint vao = 0, instance_buffer = 0, fill_vao = 0, fill_buffer = 0;
+  GLuint atlas_texture = 0, map_texture = 0;
+  GLint fill_transform = -1, fill_colour = -1;
+  std::size_t instance_capacity = 0;
+  std::shared_ptr<const sim::SnapshotMap> uploaded_map;  // keeps the map the texture holds alive
+  Batch batch;
+  std::vector<float> fill_vertices;
+  Image image;
+
+  explicit Impl(const RenderOptions& o)
+      : options(o),
+        context(o.width, o.height),
+        font(o.font, std::clamp(static_cast<int>(std::lround(o.height / 48.0)), 11, 64)) {
+    unit = std::max(1.0, std::min(o.width, o.height) / 800.0);
+    if (o.status_line || o.scale_bar) bar_height = font.ascent() + font.descent() + static_cast<int>(std::lround(8 * unit));
+    if (bar_height >= o.height) throw std::runtime_error("render: frame too small for the status bar");
+    for (int kind = 0; kind < kKinds; ++kind) {
+      ShapeProgram& p = programs[kind];
+      p.id = linkProgram(kVertexShader, kFragmentShader, "#version 450 core\n#define KIND " + std::to_string(kind) +
+                                 "\n#define RING_SEGMENTS " + std::to_string(kRingSegments) + "\n");
+      p.transform = glGetUniformLocation(p.id, "u_transform");
+      p.pixel = glGetUniformLocation(p.id, "u_pixel");
+      glUseProgram(p.id);
+      glUniform1i(glGetUniformLocation(p.id, "u_atlas"), 0);
+      glUniform1i(glGetUniformLocation(p.id, "u_map"), 1);
+    }
+    fill_program = linkProgram(kFillVertexShader, kFillFragmentShader, "#version 450 core\n");
+    fill_transform = glGetUniformLocation(fill_program, "u_transform");
+    fill_colour = glGetUniformLocation(fill_program, "u_colour");
+
+    // Instanced quad: four vertices from gl_VertexID, everything else per instance.
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &instance_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+    for (GLuint i = 0; i < 4; ++i) {
+      glEnableVertexAttribArray(i);
+      glVertexAttribPointer(i, 4, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                            reinterpret_cast<const void*>(static_cast<std::uintptr_t>(i * 4 * sizeof(float))));
+      glVertexAttribDivisor(i, 1);
+    }
+    glGenVertexArrays(1, &fill_vao);
+    glBindVertexArray(fill_vao);
+    glGenBuffers(1, &fill_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, fill_buffer);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glGenTextures(1, &atlas_texture);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, atlas_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, font.width(), font.height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+                 font.pixels().data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glGenTextures(1, &map_texture);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, map_texture);
+    const std::uint8_t white = 255;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, 1, 1, 0, GL_RED, GL_UNSIGNED_BYTE, &white);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glViewport(0, 0, o.width, o.height);
+    if (glGetError() != GL_NO_ERROR) throw std::runtime_error("render: OpenGL set-up failed");
+  }
+
+  ~Impl() {
+    context.makeCurrent();
+    glDeleteTextures(1, &atlas_texture);
+    glDeleteTextures(1, &map_texture);
+    glDeleteBuffers(1, &instance_buffer);
+    glDeleteBuffers(1, &fill_buffer);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteVertexArrays(1, &fill_vao);
+    for (const ShapeProgram& p : programs) glDeleteProgram(p.id);
+    glDeleteProgram(fill_program);
+  }
+
+  Camera cameraFor(const sim::Snapshot& s) const {
+    const ViewRect view = options.view ? *options.view : arenaView(s.arena_size);
+    return fitCamera(view, options.width, options.height, bar_height);
+  }
+
+  void uploadMap(const std::shared_ptr<const sim::SnapshotMap>& map) {
+    if (map == uploaded_map) return;
+    uploaded_map = map;
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, map_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, map->width, map->height, 0, GL_RED, GL_UNSIGNED_BYTE, map->grey.data());
+  }
+
+  // World layers below the polygon fills.
+  void addGround(const sim::Snapshot& s, double px) {
+    if (s.goal.circle) batch.disc(s.goal.centre, s.goal.radius, colour(kGoal, kGoalAlpha));
+    else batch.box(s.goal.centre, s.goal.half_size, 0, colour(kGoal, kGoalAlpha));
+    if (options.vision)
+      for (const auto& sh : s.shepherds)
+        if (sh.vision_radius > 0) batch.disc(sh.position, sh.vision_radius, colour(kShepherd, 0.05f));
+    if (s.map && s.map->width > 0 && s.map->height > 0 &&
+        s.map->grey.size() == static_cast<std::size_t>(s.map->width) * s.map->height) {
+      uploadMap(s.map);
+      const double w = s.map->width * s.map->metres_per_pixel, h = s.map->height * s.map->metres_per_pixel;
+      batch.textured({s.map->origin.x + w / 2, s.map->origin.y + h / 2}, {w / 2, h / 2}, kMap,
+                     static_cast<float>(s.map->threshold), colour(kObstacle), 0, 1, 1, 0);
+    }
+    for (const auto& ob : s.obstacles) {
+      if (ob.shape == sim::SnapshotObstacle::Shape::Rectangle)
+        batch.box(ob.centre, {ob.size.x / 2, ob.size.y / 2}, ob.angle, colour(kObstacle));
+      else if (ob.shape == sim::SnapshotObstacle::Shape::Circle)
+        batch.disc(ob.centre, ob.radius, colour(kObstacle));
+    }
+    // Walls sit just outside the arena so the floor keeps its full size; four thin boxes
+    // rather than one box outline, whose quad would cover (and shade) the whole arena.
+    const double wall = s.walls ? 2 * unit * px : 0.5 * px;
+    const Colour wall_colour = colour(kObstacle, s.walls ? 1.0f : 0.5f);
+    const double w = s.arena_size.x, h = s.arena_size.y;
+    batch.box({w / 2, -wall / 2}, {w / 2 + wall, wall / 2}, 0, wall_colour);
+    batch.box({w / 2, h + wall / 2}, {w / 2 + wall, wall / 2}, 0, wall_colour);
+    batch.box({-wall / 2, h / 2}, {wall / 2, h / 2}, 0, wall_colour);
+    batch.box({w + wall / 2, h / 2}, {wall / 2, h / 2}, 0, wall_colour);
+  }
+
+  // Polygon obstacles as triangle fans (their edges are anti-aliased in the next layer).
+  void addPolygons(const sim::Snapshot& s) {
+    fill_vertices.clear();
+    for (const auto& ob : s.obstacles) {
+      if (ob.shape != sim::SnapshotObstacle::Shape::Polygon || ob.points.size() < 3) continue;
+      for (std::size_t i = 1; i + 1 < ob.points.size(); ++i)
+        for (const auto& p : {ob.points[0], ob.points[i], ob.points[i + 1]}) {
+          fill_vertices.push_back(static_cast<float>(p.x));
+          fill_vertices.push_back(static_cast<float>(p.y));
+        }
+    }
+  }
+
+  void addOverlays(const sim::Snapshot& s, const Trails* trails, double px) {
+    for (const auto& ob : s.obstacles) {
+      if (ob.shape != sim::SnapshotObstacle::Shape::Polygon || ob.points.size() < 3) continue;
+      for (std::size_t i = 0; i < ob.points.size(); ++i)
+        batch.segment(ob.points[i], ob.points[(i + 1) % ob.points.size()], px, colour(kObstacle));
+    }
+    const double line = 1.5 * unit * px;
+    if (s.goal.circle) batch.ring(s.goal.centre, s.goal.radius, line / 2, colour(kGoal, 0.9f));
+    else batch.boxRing(s.goal.centre, s.goal.half_size, 0, line / 2, colour(kGoal, 0.9f));
+
+    if (trails && options.trails && trails->samples() >= 2 && trails->sheepCount() == s.sheep.size() &&
+        trails->shepherdCount() == s.shepherds.size()) {
+      const int n = trails->samples();
+      const double width = 1.2 * unit * px;
+      for (std::size_t i = 0; i < s.sheep.size(); ++i) {
+        const Rgb c = flockColour(s.sheep[i].flock);
+        for (int k = 0; k + 1 < n; ++k)
+          batch.segment(trails->sheep(i, k), trails->sheep(i, k + 1), width,
+                        colour(c, 0.5f * static_cast<float>(k + 1) / static_cast<float>(n)));
+      }
+      for (std::size_t i = 0; i < s.shepherds.size(); ++i)
+        for (int k = 0; k + 1 < n; ++k)
+          batch.segment(trails->shepherd(i, k), trails->shepherd(i, k + 1), 1.5 * width,
+                        colour(kShepherd, 0.6f * static_cast<float>(k + 1) / static_cast<float>(n)));
+    }
+    if (options.links) {
+      const auto count = static_cast<std::int32_t>(s.sheep.size());
+      for (const auto& link : s.links)
+        if (link[0] >= 0 && link[0] < count && link[1] >= 0 && link[1] < count)
+          batch.segment(s.sheep[link[0]].position, s.sheep[link[1]].position, unit * px, colour({110, 110, 120}, 0.45f));
+    }
+    if (options.vision)
+      for (const auto& sh : s.shepherds)
+        if (sh.vision_radius > 0) batch.ring(sh.position, sh.vision_radius, 0.5 * unit * px, colour(kShepherd, 0.35f));
+    if (options.flocks)
+      for (const auto& f : s.flocks)
+        if (f.circle_radius > 0) batch.ring(f.circle_centre, f.circle_radius, 0.75 * unit * px, colour(flockColour(f.id), 0.85f));
+
+    // Sheep: discs no smaller than 1.5 px so that large swarms stay visible.
+    for (const auto& sheep : s.sheep) {
+      const double r = std::max(sheep.radius, 1.5 * px);
+      const double outline = r >= 3 * px ? std::min(unit * px, 0.3 * r) : 0.0;
+      batch.disc(sheep.position, r, colour(flockColour(sheep.flock)), outline, 0.6f);
+    }
+    if (options.markers) {
+      for (const auto& m : s.markers) {
+        if (m.shepherd >= 0 && m.shepherd < static_cast<std::int32_t>(s.shepherds.size()))
+          batch.segment(s.shepherds[m.shepherd].position, m.position, unit * px,
+                        colour(m.kind == sim::SnapshotMarker::Kind::SteeringPoint ? kShepherd : kLineUp, 0.45f));
+      }
+      for (const auto& m : s.markers) {
+        if (m.kind == sim::SnapshotMarker::Kind::SteeringPoint) {
+          batch.ring(m.position, 4 * unit * px, unit * px, colour(kShepherd));
+          batch.disc(m.position, 1.5 * unit * px, colour(kShepherd));
+        } else {
+          const double h = 4 * unit * px;
+          batch.boxRing(m.position, {h, h}, std::numbers::pi / 4, 0.75 * unit * px, colour(kLineUp));
+        }
+      }
+    }
+    for (const auto& sh : s.shepherds) {
+      const double r = std::max(1.6 * sh.radius, 5 * unit * px);
+      batch.triangle(sh.position, r, sh.heading, colour(kShepherd), unit * px, 0.55f);
+    }
+    if (options.flocks)
+      for (const auto& f : s.flocks) {
+        const Colour c = colour(flockColour(f.id));
+        const Colour dark{c.r * 0.55f, c.g * 0.55f, c.b * 0.55f, 1};
+        const double h = 4 * unit * px, w = 0.9 * unit * px;
+        batch.box(f.centre, {h, w}, std::numbers::pi / 4, dark);
+        batch.box(f.centre, {h, w}, -std::numbers::pi / 4, dark);
+      }
+  }
+
+  // The status bar, in pixel coordinates (y down).
+  void addStatusBar(const sim::Snapshot& s, const Camera& cam) {
+    if (bar_height == 0) return;
+    const double w = options.width;
+    batch.box({w / 2, bar_height / 2.0}, {w / 2, bar_height / 2.0}, 0, colour(kBar));
+    batch.box({w / 2, bar_height - 0.5}, {w / 2, 0.5}, 0, colour({190, 192, 198}));
+    const double baseline = std::round(4 * unit + font.ascent());
+    double right = w - std::round(8 * unit);
+    if (options.scale_bar) {
+      // Bar of a round length about 15% of the frame width, at the right end.
+      const double target_m = 0.15 * w / cam.pixels_per_metre;
+      const double len_m = niceLength(target_m);
+      const double len_px = len_m * cam.pixels_per_metre;
+      const double thick = 2 * unit, tick = std::round(0.6 * font.ascent());
+      const double y = baseline - thick / 2;
+      const double x0 = right - len_px;
+      batch.box({x0 + len_px / 2, y}, {len_px / 2, thick / 2}, 0, colour(kText));
+      batch.box({x0 + unit / 2, y - tick / 2}, {unit / 2, tick / 2}, 0, colour(kText));
+      batch.box({right - unit / 2, y - tick / 2}, {unit / 2, tick / 2}, 0, colour(kText));
+      const std::string label = formatLength(len_m);
+      right = x0 - std::round(6 * unit) - font.textWidth(label);
+      addText(label, right, baseline);
+      right -= std::round(16 * unit);
+    }
+    if (options.status_line) addText(statusLine(s), std::round(8 * unit), baseline);
+  }
+
+  void addText(const std::string& text, double x, double baseline) {
+    double pen = std::round(x);
+    const float aw = static_cast<float>(font.width()), ah = static_cast<float>(font.height());
+    for (char ch : text) {
+      const FontAtlas::Glyph& g = font.glyph(ch);
+      if (g.width > 0 && g.height > 0) {
+        const double left = std::round(pen) + g.bearing_x, top = baseline + g.bearing_y;
+        batch.textured({left + g.width / 2.0, top + g.height / 2.0}, {g.width / 2.0, g.height / 2.0}, kGlyph, 0,
+                       colour(kText), static_cast<float>(g.atlas_x) / aw, static_cast<float>(g.atlas_y) / ah,
+                       static_cast<float>(g.atlas_x + g.width) / aw, static_cast<float>(g.atlas_y + g.height) / ah);
+      }
+      pen += g.advance;
+    }
+  }
+
+  void draw(const sim::Snapshot& s, const Trails* trails, Image& out) {
+    context.makeCurrent();
+    const Camera cam = cameraFor(s);
+    const double px = cam.metresPerPixel();
+    batch.items.clear();
+    addGround(s, px);
+    const std::size_t ground_end = batch.items.size();
+    addPolygons(s);
+    addOverlays(s, trails, px);
+    const std::size_t world_end = batch.items.size();
+    addStatusBar(s, cam);
+
+    // Upload everything at once, growing the buffer geometrically.
+    glBindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+    const std::size_t bytes = batch.items.size() * sizeof(Instance);
+    if (bytes > instance_capacity) {
+      instance_capacity = std::max(bytes, 2 * instance_capacity);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instance_capacity), nullptr, GL_STREAM_DRAW);
+    }
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), batch.items.data());
+
+    const float w = static_cast<float>(options.width), h = static_cast<float>(options.height);
+    const float world[4] = {static_cast<float>(2 * cam.pixels_per_metre / w), static_cast<float>(2 * cam.pixels_per_metre / h),
+                            static_cast<float>(2 * cam.offset_x / w - 1), static_cast<float>(1 - 2 * cam.offset_y / h)};
+    const float screen[4] = {2 / w, -2 / h, -1, 1};
+
+    // The floor is a scissored clear: far cheaper than a frame-sized quad on llvmpipe.
+    glClearColor(kOutside.r / 255.0f, kOutside.g / 255.0f, kOutside.b / 255.0f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const flockid::Vec2 lo = cam.toPixel({0, 0}), hi = cam.toPixel(s.arena_size);
+    const int x0 = std::clamp(static_cast<int>(std::lround(lo.x)), 0, options.width);
+    const int x1 = std::clamp(static_cast<int>(std::lround(hi.x)), 0, options.width);
+    const int y0 = std::clamp(static_cast<int>(std::lround(options.height - lo.y)), 0, options.height);
+    const int y1 = std::clamp(static_cast<int>(std::lround(options.height - hi.y)), 0, options.height);
+    if (x1 > x0 && y1 > y0) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(x0, y0, x1 - x0, y1 - y0);
+      glClearColor(kBackground.r / 255.0f, kBackground.g / 255.0f, kBackground.b / 255.0f, 1);
+      glClear(GL_COLOR_BUFFER_BIT);
+      glDisable(GL_SCISSOR_TEST);
+    }
+    glBindVertexArray(vao);
+    drawRange(0, ground_end, world, static_cast<float>(px));
+    if (!fill_vertices.empty()) {
+      glUseProgram(fill_program);
+      glBindVertexArray(fill_vao);
+      glBindBuffer(GL_ARRAY_BUFFER, fill_buffer);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(fill_vertices.size() * sizeof(float)), fill_vertices.data(),
+                   GL_STREAM_DRAW);
+      glUniform4fv(fill_transform, 1, world);
+      const Colour c = colour(kObstacle);
+      glUniform4f(fill_colour, c.r, c.g, c.b, c.a);
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(fill_vertices.size() / 2));
+      glBindVertexArray(vao);
+    }
+    drawRange(ground_end, world_end, world, static_cast<float>(px));
+    drawRange(world_end, batch.items.size(), screen, 1.0f);
+    glFinish();
+    if (const GLenum err = glGetError(); err != GL_NO_ERROR)
+      throw std::runtime_error("render: OpenGL error " + std::to_string(err) + " while drawing");
+
+    // RGBA (top row first, OSMESA_Y_UP = 0) to packed RGB.
+    if (out.width != options.width || out.height != options.height) out = Image(options.width, options.height);
+    const std::uint8_t* src = context.pixels();
+    std::uint8_t* dst = out.rgb.data();
+    const std::size_t n = static_cast<std::size_t>(options.width) * options.height;
+    for (std::size_t i = 0; i < n; ++i) {
+      dst[3 * i] = src[4 * i];
+      dst[3 * i + 1] = src[4 * i + 1];
+      dst[3 * i + 2] = src[4 * i + 2];
+    }
+  }
+
+  // Draws instances [first, last) in order, one instanced call per run of equal kind.
+  void drawRange(std::size_t first, std::size_t last, const float* transform, float pixel) {
+    std::size_t i = first;
+    while (i < last) {
+      const float kind = batch.items[i].kind;
+      std::size_t j = i + 1;
+      while (j < last && batch.items[j].kind == kind) ++j;
+      const ShapeProgram& p = programs[static_cast<std::size_t>(kind)];
+      glUseProgram(p.id);
+      glUniform4fv(p.transform, 1, transform);
+      glUniform1f(p.pixel, pixel);
+      const GLsizei vertices = static_cast<int>(kind) == kRing ? 2 * (kRingSegments + 1) : 4;
+      glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, vertices, static_cast<GLsizei>(j - i),
+                                        static_cast<GLuint>(i));
+      i = j;
+    }
+  }
+};
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+
+void Renderer::render(const sim::Snapshot& snapshot, Image& out, const Trails* trails) {
+  impl_->draw(snapshot, trails, out);
+}
+
+const Image& Renderer::render(const sim::Snapshot& snapshot, const Trails* trails) {
+  impl_->draw(snapshot, trails, impl_->image);
+  return impl_->image;
+}
+
+Camera Renderer::camera(const sim::Snapshot& snapshot) const { return impl_->cameraFor(snapshot); }
+int Renderer::statusBarHeight() const { return impl_->bar_height; }
+const std::string& Renderer::glInfo() const { return impl_->context.info(); }
+const RenderOptions& Renderer::options() const { return impl_->options; }
+
+}  // namespace render

@@ -1,0 +1,10 @@
+# render: pixel tests of the renderer, PNG round trips, the frame exporter and its parts.
+find_package(PNG REQUIRED)
+herdsim_add_test(test_renderer SOURCES renderer_test.cpp DEPS render)
+herdsim_add_test(test_png_io SOURCES png_io_test.cpp DEPS render PNG::PNG)
+herdsim_add_test(test_image_resize SOURCES image_test.cpp DEPS render)
+herdsim_add_test(test_contact_sheet SOURCES contact_sheet_test.cpp DEPS render)
+herdsim_add_test(test_trails SOURCES trails_test.cpp DEPS render)
+herdsim_add_test(test_frame_exporter SOURCES frame_exporter_test.cpp DEPS render)
+herdsim_add_test(test_video_writer SOURCES video_writer_test.cpp DEPS render)
+herdsim_add_test(test_links SOURCES links_test.cpp DEPS render)

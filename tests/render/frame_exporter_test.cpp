@@ -1,0 +1,133 @@
+// Frame exporter: exactly N frames, in order, none dropped under back-pressure, identical
+// to rendering each snapshot directly; the overview; errors from the encoder thread.
+#include "render/frame_exporter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include "render/png_io.hpp"
+#include "test_scene.hpp"
+
+namespace render {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Snapshot k: the scene with one sheep moved and the clock at k, so every frame differs.
+sim::Snapshot frameSnapshot(int k) {
+  sim::Snapshot s = test::makeScene();
+  s.sheep[0].position = {2.0 + k * 1.5, 26};
+  s.tick = k;
+  s.time = k * 0.1;
+  return s;
+}
+
+class FrameExporterTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("herdsim_frames_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(FrameExporterTest, WritesEveryFrameInOrderUnderBackPressure) {
+  FrameExportOptions o;
+  o.dir = dir_;
+  o.render.width = 160;
+  o.render.height = 120;
+  o.queue_capacity = 1;          // the producer blocks on almost every frame
+  o.png = PngOptions{9, true};   // slow encoder
+  const int n = 23;
+  {
+    FrameExporter exporter(o);
+    EXPECT_NE(exporter.glInfo().find("OpenGL"), std::string::npos);
+    for (int k = 0; k < n; ++k) exporter.add(frameSnapshot(k));
+    EXPECT_EQ(exporter.frames(), n);
+    exporter.close();
+  }
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir_ / "frames")) names.insert(entry.path().filename().string());
+  ASSERT_EQ(names.size(), static_cast<std::size_t>(n));
+  Renderer reference(o.render);
+  for (int k = 0; k < n; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", k);
+    ASSERT_TRUE(names.count(name)) << name;
+    EXPECT_TRUE(readPng(dir_ / "frames" / name) == reference.render(frameSnapshot(k))) << name;
+  }
+  // 16 evenly spaced cells of 160x120 frames (never enlarged) in a 4x4 grid, 4 px gaps.
+  const Image overview = readPng(dir_ / "overview.png");
+  EXPECT_EQ(overview.width, 4 * 160 + 5 * 4);
+  EXPECT_EQ(overview.height, 4 * 120 + 5 * 4);
+}
+
+TEST_F(FrameExporterTest, DestructorFlushesWithoutClose) {
+  FrameExportOptions o;
+  o.dir = dir_;
+  o.render.width = 64;
+  o.render.height = 64;
+  o.overview = false;
+  {
+    FrameExporter exporter(o);
+    for (int k = 0; k < 5; ++k) exporter.add(frameSnapshot(k));
+  }
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir_ / "frames")) {
+    ++count;
+    EXPECT_EQ(entry.path().extension(), ".png");
+    EXPECT_NO_THROW(readPng(entry.path()));
+  }
+  EXPECT_EQ(count, 5);
+  EXPECT_FALSE(fs::exists(dir_ / "overview.png"));
+}
+
+TEST_F(FrameExporterTest, TrailsChangeLaterFrames) {
+  FrameExportOptions o;
+  o.dir = dir_;
+  o.render.width = 200;
+  o.render.height = 200;
+  o.trail_length = 10;
+  {
+    FrameExporter exporter(o);
+    for (int k = 0; k < 4; ++k) exporter.add(frameSnapshot(k));
+  }
+  Renderer plain(o.render);
+  EXPECT_TRUE(readPng(dir_ / "frames/frame_000000.png") == plain.render(frameSnapshot(0)));
+  EXPECT_FALSE(readPng(dir_ / "frames/frame_000003.png") == plain.render(frameSnapshot(3)));
+}
+
+TEST_F(FrameExporterTest, EncoderErrorsReachTheCaller) {
+  FrameExportOptions o;
+  o.dir = dir_;
+  o.render.width = 64;
+  o.render.height = 64;
+  FrameExporter exporter(o);
+  fs::remove_all(dir_ / "frames");  // every write now fails
+  bool thrown = false;
+  try {
+    for (int k = 0; k < 50 && !thrown; ++k) exporter.add(frameSnapshot(k));
+    exporter.close();
+  } catch (const std::runtime_error& e) {
+    thrown = true;
+    EXPECT_NE(std::string(e.what()).find("frame_0000"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(thrown);
+}
+
+TEST_F(FrameExporterTest, UnwritableDirectoryFailsAtOnce) {
+  fs::create_directories(dir_);
+  std::ofstream(dir_ / "frames") << "a file where the folder should be";
+  FrameExportOptions o;
+  o.dir = dir_;
+  EXPECT_THROW(FrameExporter{o}, std::runtime_error);
+}
+
+}  // namespace
+}  // namespace render

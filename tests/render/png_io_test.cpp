@@ -1,0 +1,129 @@
+// PNG encoding and decoding: exact round trips at every level, foreign colour types read
+// through libpng's own simplified writer, clear errors, no temporary files left behind.
+#include "render/png_io.hpp"
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace render {
+namespace {
+
+namespace fs = std::filesystem;
+
+Image randomImage(int w, int h, unsigned seed) {
+  Image img(w, h);
+  std::mt19937 rng(seed);
+  for (auto& b : img.rgb) b = static_cast<std::uint8_t>(rng());
+  return img;
+}
+
+class PngIoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("herdsim_png_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(PngIoTest, RoundTripsExactlyAtEveryLevelAndFilter) {
+  for (int level : {0, 1, 6, 9})
+    for (bool adaptive : {false, true}) {
+      const Image img = randomImage(37, 23, static_cast<unsigned>(level * 2 + adaptive));
+      const fs::path path = dir_ / "a.png";
+      writePng(path, img, PngOptions{level, adaptive});
+      EXPECT_TRUE(readPng(path) == img) << "level " << level << " adaptive " << adaptive;
+    }
+}
+
+TEST_F(PngIoTest, HigherLevelsAreNotLarger) {
+  // A smooth gradient compresses; level 9 must not be larger than level 0 (stored).
+  Image img(200, 100);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      img.at(x, y)[0] = static_cast<std::uint8_t>(x);
+      img.at(x, y)[1] = static_cast<std::uint8_t>(y);
+      img.at(x, y)[2] = 128;
+    }
+  std::vector<std::uint8_t> stored, best;
+  encodePng(img, PngOptions{0, false}, stored);
+  encodePng(img, PngOptions{9, true}, best);
+  EXPECT_GT(stored.size(), img.rgb.size());  // level 0 stores the raw rows
+  EXPECT_LT(best.size(), stored.size() / 4);
+  // The encoded bytes start with the PNG signature.
+  ASSERT_GE(best.size(), 8u);
+  EXPECT_EQ(png_sig_cmp(best.data(), 0, 8), 0);
+}
+
+TEST_F(PngIoTest, ReadsGreyAndRgbaWrittenByLibpngItself) {
+  // libpng's simplified API is an independent writer of the other colour types.
+  png_image grey{};
+  grey.version = PNG_IMAGE_VERSION;
+  grey.width = 3;
+  grey.height = 2;
+  grey.format = PNG_FORMAT_GRAY;
+  const std::uint8_t grey_px[6] = {0, 50, 100, 150, 200, 255};
+  ASSERT_TRUE(png_image_write_to_file(&grey, (dir_ / "g.png").c_str(), 0, grey_px, 0, nullptr));
+  const Image g = readPng(dir_ / "g.png");
+  ASSERT_EQ(g.width, 3);
+  ASSERT_EQ(g.height, 2);
+  for (int i = 0; i < 6; ++i)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(g.rgb[static_cast<std::size_t>(i) * 3 + c], grey_px[i]);
+  int w = 0, h = 0;
+  EXPECT_EQ(readPngGrey(dir_ / "g.png", w, h), std::vector<std::uint8_t>(grey_px, grey_px + 6));
+
+  png_image rgba{};
+  rgba.version = PNG_IMAGE_VERSION;
+  rgba.width = 2;
+  rgba.height = 1;
+  rgba.format = PNG_FORMAT_RGBA;
+  const std::uint8_t rgba_px[8] = {10, 20, 30, 255, 40, 50, 60, 255};
+  ASSERT_TRUE(png_image_write_to_file(&rgba, (dir_ / "c.png").c_str(), 0, rgba_px, 0, nullptr));
+  const Image c = readPng(dir_ / "c.png");
+  EXPECT_EQ(c.rgb, (std::vector<std::uint8_t>{10, 20, 30, 40, 50, 60}));
+}
+
+TEST_F(PngIoTest, ErrorsNameTheFile) {
+  const fs::path junk = dir_ / "junk.png";
+  std::ofstream(junk) << "this is not a png";
+  try {
+    readPng(junk);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(junk.string()), std::string::npos) << e.what();
+  }
+  // A truncated PNG fails cleanly too.
+  std::vector<std::uint8_t> bytes;
+  encodePng(randomImage(40, 40, 3), PngOptions{}, bytes);
+  bytes.resize(bytes.size() / 2);
+  writeFileReplacing(dir_ / "half.png", bytes);
+  EXPECT_THROW(readPng(dir_ / "half.png"), std::runtime_error);
+  EXPECT_THROW(readPng(dir_ / "missing.png"), std::runtime_error);
+  EXPECT_THROW(writePng(dir_ / "no_such_dir" / "x.png", randomImage(4, 4, 1)), std::runtime_error);
+}
+
+TEST_F(PngIoTest, ReplacesAtomicallyAndLeavesNoTemporaryFile) {
+  const fs::path path = dir_ / "f.png";
+  writePng(path, randomImage(8, 8, 1));
+  const Image second = randomImage(8, 8, 2);
+  writePng(path, second);
+  EXPECT_TRUE(readPng(path) == second);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    ++files;
+    EXPECT_EQ(entry.path().filename(), "f.png");
+  }
+  EXPECT_EQ(files, 1);
+}
+
+}  // namespace
+}  // namespace render
