@@ -9,7 +9,18 @@
 // throughout, as a shepherd reuses it every control tick; one untimed call per benchmark
 // warms its buffers so that first-touch page faults stay out of the numbers.
 //
-// Names: points/<method>/N/k<degree>[/geometry].
+// Names: points/N/k<degree>/<method>[+geometry]. Run through scripts/bench.sh, e.g.
+//   scripts/bench.sh point_labelling -- --benchmark_min_time=0.2 --benchmark_repetitions=3
+//                                       --benchmark_report_aggregates_only=true
+// (the table keeps the "min" aggregate). Bar (issue 2): exact at N = 10^6, k = 4 under
+// 100 ms, growing at most 12x from 10^5.
+//
+// Why exact is fast (exact_labeller.cpp): one counting sort into cells of side just over R,
+// flat arrays, each cell against itself plus four neighbours that are contiguous with it in
+// sorted order, and a canonical numbering that walks sorted order and scatters once. Tried
+// and dropped: cells of R/sqrt(2) with cell-level union-find and early exit, 2x slower here.
+// grid (cell = R, 8-connectivity) is faster still but a coarser rule: compare the `flocks`
+// counters of the two methods on the same points.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -84,13 +95,14 @@ void registerAll() {
   for (std::int64_t n : {1000, 10000, 100000, 1000000}) {
     for (int degree : {4, 10}) {
       for (auto [name, method] : {std::pair{"exact", flockid::Method::Exact}, std::pair{"grid", flockid::Method::Grid}}) {
-        const std::string base = std::string("points/") + name + "/" + std::to_string(n) + "/k" + std::to_string(degree);
+        // Group = name up to the last '/': the methods on the same points share one.
+        const std::string base = "points/" + std::to_string(n) + "/k" + std::to_string(degree) + "/" + name;
         benchmark::RegisterBenchmark(base.c_str(), [=](benchmark::State& s) { labelPoints(s, method, n, degree, false); })
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime()
             ->ComputeStatistics("min", minimum);
         if (degree == 4 && method == flockid::Method::Exact) {
-          benchmark::RegisterBenchmark((base + "/geometry").c_str(), [=](benchmark::State& s) { labelPoints(s, method, n, degree, true); })
+          benchmark::RegisterBenchmark((base + "+geometry").c_str(), [=](benchmark::State& s) { labelPoints(s, method, n, degree, true); })
               ->Unit(benchmark::kMillisecond)
               ->UseRealTime()
               ->ComputeStatistics("min", minimum);
