@@ -109,6 +109,20 @@ Scene generateScene(int size, int set_index, std::uint64_t seed, const SceneConf
   return scene;
 }
 
+std::vector<Scene> generateStandaloneScenes(std::uint64_t seed, int sets, const SceneConfig& config) {
+  std::vector<Scene> scenes;
+  for (int size : kStandaloneSizes) {
+    for (int set = 0; set < sets; ++set) scenes.push_back(generateScene(size, set, seed, config));
+  }
+  return scenes;
+}
+
+std::string sceneFileName(const Scene& scene) {
+  std::string set = std::to_string(scene.set_index);
+  if (set.size() < 2) set.insert(0, 2 - set.size(), '0');
+  return "scene_" + std::to_string(scene.size) + "x" + std::to_string(scene.size) + "_set" + set + ".csv";
+}
+
 std::string sceneToCsv(const Scene& scene) {
   const PointLabelConfig& t = scene.truth_config;
   std::string out;

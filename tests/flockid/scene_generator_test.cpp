@@ -77,6 +77,18 @@ TEST(SceneGenerator, ScenesAreWellFormed) {
   }
 }
 
+TEST(SceneGenerator, StandaloneSetCoversEverySizeInOrder) {
+  const std::vector<Scene> all = generateStandaloneScenes(5, 2);
+  ASSERT_EQ(all.size(), kStandaloneSizes.size() * 2);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].size, kStandaloneSizes[i / 2]);
+    EXPECT_EQ(all[i].set_index, static_cast<int>(i % 2));
+    expectSameScene(all[i], generateScene(all[i].size, all[i].set_index, 5));
+  }
+  EXPECT_EQ(sceneFileName(all[1]), "scene_6x6_set01.csv");
+  EXPECT_EQ(sceneFileName(generateScene(40, 9, 5)), "scene_40x40_set09.csv");
+}
+
 TEST(SceneGenerator, CsvRoundTripIsExact) {
   SceneConfig config;
   config.observers = 3;

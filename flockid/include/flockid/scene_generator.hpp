@@ -62,6 +62,15 @@ struct Scene {
 /// assumed, by PointLabeller with `config.truth` over all sheep.
 Scene generateScene(int size, int set_index, std::uint64_t seed, const SceneConfig& config = {});
 
+/// The study's whole standalone set: for each size in kStandaloneSizes, scene sets
+/// 0..sets-1, in that order (generateScene for each).
+std::vector<Scene> generateStandaloneScenes(std::uint64_t seed, int sets = kDefaultSceneSets,
+                                            const SceneConfig& config = {});
+
+/// A file name for the scene, "scene_<size>x<size>_set<NN>.csv" (set index zero-padded to
+/// two digits), so a directory of scenes lists in experiment order.
+std::string sceneFileName(const Scene& scene);
+
 /// A scene file that cannot be read; what() is "file:line: problem".
 class SceneError : public std::runtime_error {
  public:
