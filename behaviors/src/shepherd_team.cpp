@@ -139,6 +139,31 @@ std::vector<int> proportionalQuotas(std::span<const int> sizes, int seats) {
   return quota;
 }
 
+Vec2 ShepherdTeam::flockWaypoint(Member& leader, const OccupancyGrid* grid, Vec2 centre, double radius,
+                                 Vec2 goal, const ShepherdParams& params) {
+  if (grid == nullptr || grid->empty()) return goal;
+  // Plan on the grid grown by flock_margin, so the route keeps the flock off the walls;
+  // fall back to the robots' grid where that closes a gap.
+  if (flock_grid_source_ != grid || flock_grid_margin_ != params.flock_margin) {
+    flock_grid_ = inflated(*grid, params.flock_margin);
+    flock_grid_source_ = grid;
+    flock_grid_margin_ = params.flock_margin;
+  }
+  if (lineOfSight(flock_grid_, centre, goal) || lineOfSight(*grid, centre, goal)) {
+    leader.flock_route.clear();
+    return goal;
+  }
+  if (leader.flock_route.empty() || distance(leader.flock_route_from, centre) > params.replan_distance) {
+    if (!planner_.plan(flock_grid_, centre, goal, leader.flock_route)) planner_.plan(*grid, centre, goal, leader.flock_route);
+    leader.flock_route_from = centre;
+  }
+  // The first waypoint farther than the flock's radius (the flock is past the nearer ones).
+  for (const Vec2& w : leader.flock_route) {
+    if (distance(w, centre) > radius) return w;
+  }
+  return goal;
+}
+
 void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
                         std::span<const std::span<const TrackedFlock>> flocks,
                         const ShepherdParams& params, std::span<DriveCommand> commands) {
@@ -277,9 +302,12 @@ void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
     const int k = static_cast<int>(crew.size());
     const Vec2 c = flock.circle.centre;
     const double r = flock.circle.radius;
+    Member& leader = members_[static_cast<std::size_t>(crew.front())];
+    const Vec2 heading_for = flockWaypoint(leader, observations[static_cast<std::size_t>(crew.front())].obstacles,
+                                           c, r, goal, params);
     const std::vector<Vec2> slots = params.formation == Formation::Arc
-                                        ? arcFormation(c, r, goal, params.offset, params.arc_span, k)
-                                        : lineFormation(c, r, goal, params.offset, k);
+                                        ? arcFormation(c, r, heading_for, params.offset, params.arc_span, k)
+                                        : lineFormation(c, r, heading_for, params.offset, k);
     std::vector<Vec2> positions;
     for (int s : crew) positions.push_back(observations[static_cast<std::size_t>(s)].pose.position());
     const std::vector<int> seat = assignGreedy(positions, slots);
@@ -292,13 +320,14 @@ void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
       now_formed = now_formed && d <= params.formed_tolerance;
     }
     const bool formed = was_formed || now_formed;
-    const Vec2 advance = params.push * towardGoal(c, goal);
+    const Vec2 advance = params.push * towardGoal(c, heading_for);
     for (int i = 0; i < k; ++i) {
       const auto s = static_cast<std::size_t>(crew[static_cast<std::size_t>(i)]);
       const Vec2 slot = slots[static_cast<std::size_t>(seat[static_cast<std::size_t>(i)])];
       target[s] = formed ? slot + advance : slot;
       members_[s].formed = formed;
       members_[s].worked = flock.members;
+      members_[s].report.flock_goal = heading_for;
       around[s] = static_cast<int>(&flock - team.data());
       const double approach = distance(positions[static_cast<std::size_t>(i)], slot);
       if (formed) mode[s] = ShepherdMode::Driving;

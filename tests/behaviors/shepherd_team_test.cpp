@@ -223,5 +223,41 @@ TEST(ShepherdTeam, PlansAroundStaticObstacles) {
   EXPECT_GT(aim.y, 14.0);  // heading for the wall's end at y = 30 m
 }
 
+TEST(ShepherdTeam, DrivesTheFlockAlongARouteWhenAWallHidesTheGoal) {
+  // Wall x in [19.5, 20.5] m, y in [0, 30) m; flock right of it, goal left of it.
+  OccupancyGrid grid;
+  grid.width = grid.height = 80;
+  grid.cell_size = 0.5;
+  grid.occupied.assign(80 * 80, 0);
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 39; x <= 40; ++x) grid.occupied[static_cast<std::size_t>(y) * 80 + x] = 1;
+  }
+  ShepherdParams params;
+  ShepherdTeam team(1);
+  const Vec2 centre{28, 10};
+  const std::vector<TrackedFlock> view{makeFlock(0, 0, blob(centre, 8, 1.0))};
+  const std::vector<std::span<const TrackedFlock>> views{view};
+  ShepherdObservation o = shepherdAt({30, 20});
+  o.goal.centre = {5, 5};
+  o.obstacles = &grid;
+  std::vector<ShepherdObservation> obs{o};
+  std::vector<DriveCommand> cmd(1);
+  team.step(obs, views, params, cmd);
+  const Vec2 via = team.report(0).flock_goal;
+  // Not the goal: a waypoint in sight of the flock, above the wall's end (y = 30 m) and
+  // kept flock_margin clear of it.
+  EXPECT_GT(distance(via, o.goal.centre), 5.0);
+  EXPECT_TRUE(lineOfSight(grid, centre, via));
+  EXPECT_GT(via.y, 30.0);
+  // The steering point is behind the flock as seen from that waypoint.
+  const Vec2 p = steeringPoint(view[0].enclosing.centre, view[0].enclosing.radius, via, params.offset);
+  EXPECT_NEAR(distance(team.report(0).target, p), 0.0, 1e-9);
+  // Without the wall the flock heads straight for the goal.
+  ShepherdTeam open_team(1);
+  obs[0].obstacles = nullptr;
+  open_team.step(obs, views, params, cmd);
+  EXPECT_EQ(open_team.report(0).flock_goal, o.goal.centre);
+}
+
 }  // namespace
 }  // namespace behaviors

@@ -165,6 +165,7 @@ struct ShepherdParams {
   double clearance = 0.5;    ///< m, approach paths keep this far outside the flock's circle
   double waypoint_tolerance = 0.4;  ///< m, a path waypoint this close counts as passed
   double replan_distance = 1.0;     ///< m, replan when the target moved this far
+  double flock_margin = 1.0;        ///< m, a flock's route keeps this much farther from obstacles than a robot
   StrombomShepherdParams strombom;  ///< `strombom` heuristic
   AvoidanceParams avoidance;        ///< walls, obstacles and other robots
   DriveParams drive;                ///< heading -> (v, omega)
@@ -184,6 +185,7 @@ struct ShepherdParams {
     v.field("clearance", clearance, "m", "herd: approach paths keep this far outside the flock's circle", Limits::nonNegative());
     v.field("waypoint_tolerance", waypoint_tolerance, "m", "distance at which a path waypoint counts as passed", Limits::positive());
     v.field("replan_distance", replan_distance, "m", "replan when the target moved this far", Limits::positive());
+    v.field("flock_margin", flock_margin, "m", "herd: extra clearance of a flock's route from obstacles", Limits::nonNegative());
     v.section("strombom", strombom, "Stromboem single-shepherd heuristic");
     v.section("avoidance", avoidance, "ranger-based obstacle avoidance");
     v.section("drive", drive, "heading to (v, omega) mapping");

@@ -21,6 +21,9 @@
 //     within formed_tolerance of its target the formation is formed and advances `push`
 //     toward the goal (the shepherds close in and the flock moves off); it stays formed
 //     while everyone is within formed_tolerance + push of the un-advanced targets.
+//     Where obstacles hide the goal from the flock, the flock is driven along an A* route
+//     (on the obstacle grid grown by flock_margin): "the goal" above is then the route's
+//     next waypoint beyond the flock's radius.
 //  4. Navigation: a path that would cut through the flock's circle (R + clearance) goes
 //     round it instead (aim at the tangent point on the side of the target, then orbit);
 //     when static obstacles block the straight line, A* on the occupancy grid gives
@@ -48,6 +51,7 @@ struct ShepherdReport {
   std::int32_t flock = -1;  ///< tracked id (in the shepherd's own view) of its flock, -1 none
   Vec2 target;              ///< m, its formation target (or search point)
   Vec2 aim;                 ///< m, the point it steered at this tick (tangent point, waypoint)
+  Vec2 flock_goal;          ///< m, where its flock is being driven now (goal, or a route waypoint)
 };
 
 /// The `herd` controller of all shepherds of a world.
@@ -79,9 +83,18 @@ class ShepherdTeam {
     std::size_t next_waypoint = 0;
     Vec2 path_goal;
     bool has_path = false;
+    std::vector<Vec2> flock_route;     // A* route of its flock to the goal (crew leader only)
+    Vec2 flock_route_from;             // flock centre when the route was planned
   };
+  // Next point the flock at `centre` (radius m) should be driven to: the goal when it is in
+  // sight, else the next waypoint of an A* route planned on the grid grown by flock_margin.
+  Vec2 flockWaypoint(Member& leader, const OccupancyGrid* grid, Vec2 centre, double radius, Vec2 goal,
+                     const ShepherdParams& params);
   std::vector<Member> members_;
   PathPlanner planner_;
+  OccupancyGrid flock_grid_;                     // obstacles grown by flock_margin
+  const OccupancyGrid* flock_grid_source_ = nullptr;
+  double flock_grid_margin_ = -1.0;
 };
 
 /// Aim point that takes a robot at `self` to `target` around the disc (`centre`, `radius`)
