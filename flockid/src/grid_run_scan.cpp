@@ -250,29 +250,36 @@ int runScan(const std::uint8_t* grid, int width, int height, std::int32_t* label
   }
   row_base[height] = next - 1;
 
-  const int count = flattenForest(parent, next - 1);
-
-  // Second pass, row by row: clear the row, then paint each run with eight-wide stores and
-  // clear the eight pixels after it again. Runs are painted left to right, so a store that
-  // spills past its run's end is overwritten by that clear or by the next run, and spills
-  // past the row's end (at most 8 pixels) land in the next row before it is cleared. The
-  // last rows, where a spill could leave the buffer, are painted exactly.
+  // Second pass, row by row, in run id order: final labels (the forest is flattened on the
+  // way: a root takes the next label, any other run its parent's, which has a smaller id and
+  // is final already), then the row is cleared and each run painted with eight-wide stores
+  // and the eight pixels after it cleared again. Runs are painted left to right, so a store
+  // that spills past its run is overwritten by that clear or by the next run, and spills past
+  // the row's end (at most 8 pixels) land in the next row before it is cleared. The last
+  // rows, where a spill could leave the buffer, are painted exactly. (Clearing gap by gap
+  // instead of the memset measured slower: the gap loops mispredict.)
+  std::int32_t count = 0;
   for (int y = 0; y < height; ++y) {
     std::int32_t* out = labels + static_cast<std::ptrdiff_t>(y) * width;
-    std::memset(out, 0, static_cast<std::size_t>(width) * sizeof(std::int32_t));
     const std::int32_t first = row_base[y] + 1;
     const std::int32_t end = row_base[y + 1] + 1;
-    if (static_cast<std::int64_t>(height - 1 - y) * width >= 8) {
+    for (std::int32_t id = first; id < end; ++id) {
+      const std::int32_t p = parent[id];
+      const bool is_root = p == id;
+      count += is_root;
+      parent[id] = selectBranchFree(is_root, count, parent[p]);
+    }
+    std::memset(out, 0, static_cast<std::size_t>(width) * sizeof(std::int32_t));
+    if (static_cast<std::int64_t>(height - 1 - y) * width < 8) {
       for (std::int32_t id = first; id < end; ++id) {
-        const std::int32_t l = parent[id];
-        const int s = run_start[id] - 1;
-        const int e = run_end[id] - 1;
-        for (int x = s; x <= e; x += 8) store8(out + x, l);
-        store8(out + e + 1, 0);
+        for (int x = run_start[id] - 1; x < run_end[id]; ++x) out[x] = parent[id];
       }
     } else {
       for (std::int32_t id = first; id < end; ++id) {
-        for (int x = run_start[id] - 1; x < run_end[id]; ++x) out[x] = parent[id];
+        const std::int32_t l = parent[id];
+        const int e = run_end[id] - 1;
+        for (int x = run_start[id] - 1; x <= e; x += 8) store8(out + x, l);
+        store8(out + e + 1, 0);
       }
     }
   }
