@@ -305,7 +305,7 @@ void registerLabel(CLI::App& app, int& exit_code) {
   given.observer = cmd->add_option("--observer", options->observers,
                                    "An observer (shepherd) at X,Y metres that sees the sheep within "
                                    "VISION metres (> 0); repeat for several. None: every sheep is "
-                                   "observed. Write --observer=-3,4,5 when X is negative.")
+                                   "observed.")
                        ->type_name("X,Y,VISION");
   given.method = cmd->add_option("--method", options->method,
                                  "How flocks are found (--points): grid (the study's method: "
