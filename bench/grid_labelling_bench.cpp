@@ -141,9 +141,10 @@ void registerAll() {
         auto tune = [side](benchmark::internal::Benchmark* b) {
           b->Unit(benchmark::kMillisecond);
           if (side >= 8192) {
-            b->Iterations(3);  // a few hundred ms each: keep the whole run to minutes
+            b->Iterations(3);  // 0.1-1 s each: keeps the whole run to a few minutes
           } else {
-            b->MinTime(0.2)->Repetitions(3)->ReportAggregatesOnly(true);
+            // The minimum of three repetitions: the machines are shared and noisy.
+            b->MinTime(0.1)->Repetitions(3)->ReportAggregatesOnly(true);
             b->ComputeStatistics("min", [](const std::vector<double>& v) {
               double best = v.front();
               for (double x : v) best = x < best ? x : best;
