@@ -31,7 +31,7 @@ bench_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --) shift; bench_args=("$@"); break ;;
-    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     -*) echo "bench.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
     *) topics+=("${1#bench_}"); shift ;;
   esac
