@@ -157,9 +157,11 @@ Vec2 ShepherdTeam::flockWaypoint(Member& leader, const OccupancyGrid* grid, Vec2
     if (!planner_.plan(flock_grid_, centre, goal, leader.flock_route)) planner_.plan(*grid, centre, goal, leader.flock_route);
     leader.flock_route_from = centre;
   }
-  // The first waypoint farther than the flock's radius (the flock is past the nearer ones).
+  // The first waypoint the flock has not reached yet: its centre within half its radius
+  // (or waypoint_tolerance) counts as reached.
+  const double reached = std::max(params.waypoint_tolerance, 0.5 * radius);
   for (const Vec2& w : leader.flock_route) {
-    if (distance(w, centre) > radius) return w;
+    if (distance(w, centre) > reached) return w;
   }
   return goal;
 }
@@ -223,14 +225,25 @@ void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
       case FlockPolicy::FarthestFromGoal: key[u] = -distance(flock.circle.centre, goal); break;
     }
   }
+  // Minor flocks (smaller than minor_fraction of the largest) rank after all the others, so
+  // that stragglers do not pull shepherds off the main flocks.
+  std::size_t largest = 0;
+  for (int u : ranked) largest = std::max(largest, team[static_cast<std::size_t>(u)].members.size());
+  auto minor = [&](std::size_t u) {
+    return static_cast<double>(team[u].members.size()) < params.minor_fraction * static_cast<double>(largest);
+  };
   std::sort(ranked.begin(), ranked.end(), [&](int a, int b) {
     const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    return std::make_tuple(key[ua], team[ua].members.front()) < std::make_tuple(key[ub], team[ub].members.front());
+    return std::make_tuple(minor(ua), key[ua], team[ua].members.front()) <
+           std::make_tuple(minor(ub), key[ub], team[ub].members.front());
   });
+  std::size_t major_count = 0;
+  for (int u : ranked) major_count += minor(static_cast<std::size_t>(u)) ? 0 : 1;
+  // Seats go to the major flocks only (minor ones wait, unless a shepherd sees nothing else).
   std::vector<int> sizes;
-  for (int u : ranked) sizes.push_back(static_cast<int>(team[static_cast<std::size_t>(u)].members.size()));
+  for (std::size_t r = 0; r < major_count; ++r) sizes.push_back(static_cast<int>(team[static_cast<std::size_t>(ranked[r])].members.size()));
   const std::vector<int> quotas = proportionalQuotas(sizes, static_cast<int>(count));
-  for (std::size_t r = 0; r < ranked.size(); ++r) team[static_cast<std::size_t>(ranked[r])].quota = quotas[r];
+  for (std::size_t r = 0; r < major_count; ++r) team[static_cast<std::size_t>(ranked[r])].quota = quotas[r];
 
   // Assignment: stay on last tick's flock, then closest pairs, then nearest visible flock.
   std::vector<int> flock_of(count, -1);

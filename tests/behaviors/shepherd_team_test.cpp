@@ -176,6 +176,30 @@ TEST(ShepherdTeam, ShepherdsAreSharedInProportionToFlockSize) {
   EXPECT_EQ(team.report(1).flock, 1);
 }
 
+TEST(ShepherdTeam, StragglersWaitWhileMajorFlocksNeedShepherds) {
+  ShepherdParams params;  // minor_fraction 0.2: a flock of 1 next to flocks of 20 waits
+  const std::vector<TrackedFlock> view{makeFlock(0, 0, blob({30, 30}, 20, 2.0)),
+                                       makeFlock(1, 100, blob({10, 30}, 20, 2.0)),
+                                       makeFlock(2, 200, blob({36, 12}, 1, 0.0))};
+  ShepherdTeam team(4);
+  std::vector<ShepherdObservation> obs;
+  for (int i = 0; i < 4; ++i) obs.push_back(shepherdAt({36.0, 10.0 + i}));  // next to the straggler
+  const std::vector<std::span<const TrackedFlock>> views(4, view);
+  std::vector<DriveCommand> cmd(4);
+  team.step(obs, views, params, cmd);
+  int per_flock[3] = {0, 0, 0};
+  for (int i = 0; i < 4; ++i) per_flock[team.report(i).flock]++;
+  EXPECT_EQ(per_flock[0], 2);
+  EXPECT_EQ(per_flock[1], 2);
+  EXPECT_EQ(per_flock[2], 0);
+  // Once the main flocks are delivered the straggler gets its shepherd.
+  const std::vector<TrackedFlock> later{makeFlock(0, 0, blob({5, 5}, 20, 1.0)),
+                                        makeFlock(2, 200, blob({36, 12}, 1, 0.0))};
+  const std::vector<std::span<const TrackedFlock>> later_views(4, later);
+  team.step(obs, later_views, params, cmd);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(team.report(i).flock, 2);
+}
+
 TEST(ShepherdTeam, DeliveredFlocksAreLeftAloneAndUnseenFlocksSearched) {
   ShepherdParams params;
   ShepherdTeam team(1);

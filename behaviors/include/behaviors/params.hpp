@@ -11,6 +11,10 @@
 //   length [m]  = model length * scale
 //   speed [m/s] = model units per tick * scale * control_hz
 // Everything else (herd, goto, avoidance, drive) is in SI units.
+// Choosing the scale: ra * scale should exceed a sheep's diameter (the robots touch below it),
+// and delta * scale * control_hz should stay below the wheel limit, or the published speed
+// ratio is lost to saturation. The defaults (scale 0.25) give 2.5 m/s at control_hz 10: the
+// bundled Stroembom scenarios run the control loop at 2 Hz (0.5 m/s sheep, 0.75 m/s shepherd).
 
 #include <span>
 #include <string>
@@ -166,6 +170,7 @@ struct ShepherdParams {
   double waypoint_tolerance = 0.4;  ///< m, a path waypoint this close counts as passed
   double replan_distance = 1.0;     ///< m, replan when the target moved this far
   double flock_margin = 1.0;        ///< m, a flock's route keeps this much farther from obstacles than a robot
+  double minor_fraction = 0.2;      ///< flocks smaller than this fraction of the largest wait their turn
   StrombomShepherdParams strombom;  ///< `strombom` heuristic
   AvoidanceParams avoidance;        ///< walls, obstacles and other robots
   DriveParams drive;                ///< heading -> (v, omega)
@@ -186,6 +191,7 @@ struct ShepherdParams {
     v.field("waypoint_tolerance", waypoint_tolerance, "m", "distance at which a path waypoint counts as passed", Limits::positive());
     v.field("replan_distance", replan_distance, "m", "replan when the target moved this far", Limits::positive());
     v.field("flock_margin", flock_margin, "m", "herd: extra clearance of a flock's route from obstacles", Limits::nonNegative());
+    v.field("minor_fraction", minor_fraction, "", "herd: flocks smaller than this fraction of the largest get shepherds last", Limits::unit());
     v.section("strombom", strombom, "Stromboem single-shepherd heuristic");
     v.section("avoidance", avoidance, "ranger-based obstacle avoidance");
     v.section("drive", drive, "heading to (v, omega) mapping");

@@ -11,9 +11,11 @@
 //     shepherd can be given only flocks in its own view. A flock with every member inside
 //     the goal is delivered and left alone.
 //  2. Choice and assignment: flocks ranked by `policy` (nearest: distance to the closest
-//     shepherd that sees it; largest; farthest-from-goal; ties: smallest member id). With H
-//     shepherds, the top m = min(H, F) flocks get one shepherd each and the other H - m are
-//     shared out in proportion to flock size (largest remainder). Shepherds stay on the flock
+//     shepherd that sees it; largest; farthest-from-goal; ties: smallest member id), minor
+//     flocks (fewer sheep than minor_fraction of the largest) after all others. With H
+//     shepherds, the top m = min(H, F') of the F' major flocks get one shepherd each and the
+//     other H - m are shared out in proportion to flock size (largest remainder); minor
+//     flocks get a shepherd only when it sees no major one. Shepherds stay on the flock
 //     they worked last tick while its quota allows (member overlap), then the closest
 //     (shepherd, flock) pairs are taken; a shepherd left over joins its nearest visible flock.
 //  3. Targets: one shepherd -> the steering point; k > 1 -> line (or arc) formation targets,
