@@ -5,6 +5,7 @@ find_package(PNG REQUIRED)
 herdsim_add_library(sim
   SOURCES
     src/atomic_file.cpp
+    src/scenario_loader.cpp
     src/arena.cpp
     src/behaviour_dispatch.cpp
     src/bitmap_boxes.cpp
