@@ -10,4 +10,13 @@ void registerCommands(CLI::App& app, int& exit_code);
 /// `herdsim label`: connected components of an image, or flocks among sheep positions.
 void registerLabel(CLI::App& app, int& exit_code);
 
+/// `herdsim run`: a headless run of a scenario (metrics.csv, summary.json, trajectory.bin).
+void registerRun(CLI::App& app, int& exit_code);
+
+/// `herdsim validate`: every check of a scenario file, without running it.
+void registerValidate(CLI::App& app, int& exit_code);
+
+/// `herdsim schema`: every scenario key; `--markdown` prints scenarios/README.md.
+void registerSchema(CLI::App& app, int& exit_code);
+
 }  // namespace herdsim::app

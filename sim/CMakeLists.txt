@@ -21,3 +21,8 @@ herdsim_add_library(sim
   DEPS behaviors flockid
   PRIVATE_DEPS box2d::box2d yaml-cpp PNG::PNG
 )
+
+# Headless runs (`herdsim run`): the run loop, its outputs (metrics, summary, trajectory), progress.
+find_package(nlohmann_json REQUIRED)
+target_sources(sim PRIVATE src/runner.cpp src/trajectory.cpp src/progress.cpp)
+target_link_libraries(sim PRIVATE nlohmann_json::nlohmann_json)

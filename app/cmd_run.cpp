@@ -1,0 +1,128 @@
+// `herdsim run SCENARIO.yaml [--out DIR] [--seed S] [--set k=v]... [--quiet]`: a headless run.
+//
+// SIGINT/SIGTERM stop the run at the end of the current tick; every output is left valid and
+// summary.json says "interrupted" (exit status 128 + signal). A second signal while the
+// outputs are being finished is acknowledged and otherwise ignored; a third exits at once
+// (the outputs still hold only whole rows and records, and summary.json is never truncated).
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "frame_output.hpp"
+#include "sim/runner.hpp"
+#include "sim/scenario_loader.hpp"
+#include "sim/world.hpp"
+
+namespace herdsim::app {
+namespace {
+
+std::atomic<int> g_stop{0};
+std::atomic<int> g_signals{0};
+
+// Internal linkage: other commands install handlers of their own.
+void onRunStopSignal(int signal) {
+  const int count = ++g_signals;
+  if (count == 1) {
+    g_stop.store(signal);
+    return;
+  }
+  if (count == 2) {
+    static const char msg[] = "\nherdsim: stopping at the end of this tick; signal again to abort\n";
+    (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
+    return;
+  }
+  ::_exit(128 + signal);
+}
+
+// Installs the stop handler for SIGINT and SIGTERM; restores the previous ones on destruction.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop.store(0);
+    g_signals.store(0);
+    struct sigaction action {};
+    action.sa_handler = onRunStopSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+}  // namespace
+
+void registerRun(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("run", "Run a scenario headless and write metrics, summary and trajectory");
+  struct Args {
+    std::string file;
+    std::string out;
+    std::string seed;
+    std::vector<std::string> sets;
+    bool quiet = false;
+    FrameArgs frames;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("SCENARIO", args->file, "Scenario YAML file")->required();
+  cmd->add_option("--out", args->out, "Output folder (default: runs/<scenario name>-<seed>/)");
+  cmd->add_option("--seed", args->seed, "Seed of every random draw (same as --set run.seed=S)");
+  cmd->add_option("--set", args->sets, "Override a key: --set sheep.count=200 (repeatable)")->allow_extra_args(false);
+  cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
+  addFrameOptions(*cmd, args->frames, true);
+  cmd->callback([args, &exit_code] {
+    std::vector<std::string> overrides = args->sets;
+    if (!args->seed.empty()) overrides.push_back("run.seed=" + args->seed);
+
+    sim::Scenario scenario;
+    sim::ScenarioLocator locator;
+    std::unique_ptr<sim::World> world;
+    try {
+      scenario = sim::loadScenario(args->file, overrides, &locator);
+      world = std::make_unique<sim::World>(scenario);
+    } catch (const sim::ScenarioError& e) {
+      for (const sim::ScenarioIssue& issue : e.issues()) std::fprintf(stderr, "%s\n", issue.str().c_str());
+      exit_code = 1;
+      return;
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "%s\n", locator.locateMessage(e.what()).str().c_str());
+      exit_code = 1;
+      return;
+    }
+
+    sim::RunOptions options;
+    options.out_dir = !args->out.empty()
+                          ? std::filesystem::path(args->out)
+                          : std::filesystem::path("runs") / (scenario.name + "-" + std::to_string(scenario.run.seed));
+    options.version = HERDSIM_VERSION;
+    options.progress = sim::progressModeFor(args->quiet, stderr);
+    options.stop = &g_stop;
+
+    StopSignals signals;
+    sim::Runner runner(*world, options);
+    if (auto frames = makeFrameObserver(scenario, args->frames, args->quiet)) runner.addObserver(std::move(frames));
+    const sim::RunResult result = runner.run();
+    if (!args->quiet) {
+      std::fprintf(stderr, "herdsim: %s after %.2f s simulated (%lld ticks, %.2f s wall); outputs in %s\n",
+                   std::string(sim::outcomeName(result.outcome)).c_str(), result.sim_time,
+                   static_cast<long long>(result.ticks), result.wall_seconds, options.out_dir.string().c_str());
+    }
+    exit_code = result.outcome == sim::RunOutcome::Interrupted ? 128 + result.signal : 0;
+  });
+}
+
+}  // namespace herdsim::app

@@ -1,0 +1,271 @@
+#include "sim/runner.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <csignal>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "flockid/metrics.hpp"
+#include "sim/atomic_file.hpp"
+#include "sim/scenario_loader.hpp"
+#include "sim/trajectory.hpp"
+
+namespace sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double microseconds(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+
+std::string hex64(std::uint64_t value) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(value));
+  return buf;
+}
+
+// metrics.csv: each row is formatted whole and handed to one write(), so an interrupted or
+// killed run leaves only complete rows.
+class MetricsWriter final : public TickObserver {
+ public:
+  explicit MetricsWriter(std::int64_t& rows) : rows_(rows) {}
+  ~MetricsWriter() override {
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+  void begin(const World& world, const std::filesystem::path& out_dir) override {
+    path_ = out_dir / "metrics.csv";
+    every_ = world.scenario().output.metrics_every;
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error(path_.string() + ": cannot open for writing: " + std::strerror(errno));
+    write(metricsHeader() + "\n");
+  }
+
+  void tick(const World& world, const TickReport& report) override {
+    if (world.tick() % every_ != 0) return;
+    const int sheep = world.sheepCount();
+    const flockid::PointLabels& actual = world.actualFlocks();
+    const Identification& ident = report.identification != nullptr ? *report.identification : world.identification();
+    const std::vector<std::int32_t> detected = identifiedFlocks(ident, sheep);
+    const flockid::PartitionMetrics m = flockid::comparePartitions(actual.flock_of, detected);
+    char row[512];
+    std::snprintf(row, sizeof row, "%lld,%.6f,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%.3f,%.3f\n",
+                  static_cast<long long>(world.tick()), world.time(), world.sheepInGoal(),
+                  static_cast<int>(actual.flocks.size()), m.detected_flocks, m.flock_accuracy, m.member_accuracy,
+                  m.strict_flock_accuracy, m.strict_member_accuracy, m.adjusted_rand,
+                  report.identified ? report.phases.identify_us : 0.0, report.phases.total_us);
+    write(row);
+    ++rows_;
+  }
+
+  void end(const World&, RunOutcome) override {
+    if (fd_ >= 0) {
+      (void)::fsync(fd_);
+      ::close(fd_);
+      fd_ = -1;
+    }
+  }
+
+ private:
+  void write(const std::string& text) {
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw std::runtime_error(path_.string() + ": write failed: " + std::strerror(errno));
+      done += static_cast<std::size_t>(n);
+    }
+  }
+
+  std::int64_t& rows_;
+  std::filesystem::path path_;
+  int fd_ = -1;
+  int every_ = 1;
+};
+
+class TrajectoryRecorder final : public TickObserver {
+ public:
+  TrajectoryRecorder(std::uint64_t scenario_hash, std::int64_t& records)
+      : scenario_hash_(scenario_hash), records_(records) {}
+
+  void begin(const World& world, const std::filesystem::path& out_dir) override {
+    every_ = world.scenario().output.trajectory_every;
+    writer_ = std::make_unique<TrajectoryWriter>(out_dir / "trajectory.bin",
+                                                 TrajectoryHeader::of(world, scenario_hash_));
+    writer_->append(TrajectoryRecord::of(world, nullptr));
+    records_ = writer_->records();
+  }
+
+  void tick(const World& world, const TickReport& report) override {
+    if (world.tick() % every_ != 0) return;
+    writer_->append(TrajectoryRecord::of(world, &report));
+    records_ = writer_->records();
+  }
+
+  void end(const World&, RunOutcome) override { writer_->flush(); }
+
+ private:
+  std::uint64_t scenario_hash_;
+  std::int64_t& records_;
+  std::unique_ptr<TrajectoryWriter> writer_;
+  int every_ = 1;
+};
+
+nlohmann::ordered_json phaseJson(const PhaseStats& s) {
+  return {{"total_s", s.total_us * 1e-6}, {"mean_us", s.meanUs()}, {"max_us", s.max_us}, {"count", s.count}};
+}
+
+std::string signalName(int signal) {
+  if (signal == SIGINT) return "SIGINT";
+  if (signal == SIGTERM) return "SIGTERM";
+  return "signal " + std::to_string(signal);
+}
+
+}  // namespace
+
+std::string_view outcomeName(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::Success: return "success";
+    case RunOutcome::TimeLimit: return "time_limit";
+    case RunOutcome::Interrupted: return "interrupted";
+  }
+  return "?";
+}
+
+void PhaseStats::add(double us) {
+  total_us += us;
+  max_us = std::max(max_us, us);
+  ++count;
+}
+
+std::vector<std::int32_t> identifiedFlocks(const Identification& identification, int sheep) {
+  std::vector<std::int32_t> out(static_cast<std::size_t>(std::max(sheep, 0)), flockid::kUnseen);
+  std::int32_t offset = 0;
+  for (const IdentifyView& view : identification.views) {
+    for (std::size_t i = 0; i < view.sheep_ids.size() && i < view.labels.flock_of.size(); ++i) {
+      const std::int32_t id = view.sheep_ids[i];
+      const std::int32_t flock = view.labels.flock_of[i];
+      if (id < 0 || id >= sheep || flock == flockid::kUnseen) continue;
+      if (out[static_cast<std::size_t>(id)] == flockid::kUnseen) out[static_cast<std::size_t>(id)] = offset + flock;
+    }
+    offset += static_cast<std::int32_t>(view.labels.flocks.size());
+  }
+  return out;
+}
+
+std::string metricsHeader() {
+  return "tick,time_s,sheep_in_goal,actual_flocks,identified_flocks,flock_accuracy,member_accuracy,"
+         "strict_flock_accuracy,strict_member_accuracy,adjusted_rand,label_us,tick_us";
+}
+
+Runner::Runner(World& world, RunOptions options) : world_(world), options_(std::move(options)) {
+  scenario_yaml_ = dumpScenario(world_.scenario());
+  scenario_hash_ = fnv1a64(scenario_yaml_);
+  const std::string& source = world_.scenario().source_path;
+  if (!source.empty()) {
+    std::ifstream in(source, std::ios::binary);
+    if (in) {
+      std::stringstream text;
+      text << in.rdbuf();
+      file_hash_ = fnv1a64(text.str());
+    }
+  }
+}
+
+Runner::~Runner() = default;
+
+void Runner::addObserver(std::unique_ptr<TickObserver> observer) { observers_.push_back(std::move(observer)); }
+
+RunResult Runner::run() {
+  RunResult result;
+  std::filesystem::create_directories(options_.out_dir);
+  writeFileAtomic(options_.out_dir / "scenario.yaml", scenario_yaml_);
+
+  // Built-in observers run first so that later ones (frames) see the same tick order.
+  std::vector<std::unique_ptr<TickObserver>> all;
+  all.push_back(std::make_unique<MetricsWriter>(result.metrics_rows));
+  if (world_.scenario().output.trajectory) {
+    all.push_back(std::make_unique<TrajectoryRecorder>(scenario_hash_, result.trajectory_records));
+  }
+  for (auto& o : observers_) all.push_back(std::move(o));
+  observers_.clear();
+
+  for (auto& o : all) o->begin(world_, options_.out_dir);
+  writeSummary(result, true);
+
+  ProgressReporter progress(options_.progress, world_.scenario().run.time_limit, options_.progress_stream);
+  const auto start = Clock::now();
+  const auto stopRequested = [&] { return options_.stop != nullptr && options_.stop->load() != 0; };
+  while (!world_.done()) {
+    if (stopRequested()) break;
+    const TickReport report = world_.controlTick();
+    result.sense.add(report.phases.sense_us);
+    if (report.identified) result.identify.add(report.phases.identify_us);
+    result.behaviours.add(report.phases.behaviours_us);
+    result.physics.add(report.phases.physics_us);
+    result.tick.add(report.phases.total_us);
+    const auto output_start = Clock::now();
+    for (auto& o : all) o->tick(world_, report);
+    result.output.add(microseconds(Clock::now() - output_start));
+    progress.update(world_.tick(), world_.time());
+  }
+  result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  result.ticks = world_.tick();
+  result.sim_time = world_.time();
+  switch (world_.outcome()) {
+    case Outcome::GoalReached:
+      result.outcome = RunOutcome::Success;
+      result.time_to_goal = world_.time();
+      break;
+    case Outcome::TimeLimit: result.outcome = RunOutcome::TimeLimit; break;
+    case Outcome::Running:
+      result.outcome = RunOutcome::Interrupted;
+      result.signal = options_.stop != nullptr ? options_.stop->load() : 0;
+      break;
+  }
+  for (auto& o : all) o->end(world_, result.outcome);
+  writeSummary(result, false);
+  progress.finish(result.ticks, result.sim_time, outcomeName(result.outcome));
+  return result;
+}
+
+void Runner::writeSummary(const RunResult& r, bool running) const {
+  const Scenario& s = world_.scenario();
+  nlohmann::ordered_json j;
+  j["herdsim_version"] = options_.version;
+  j["scenario"] = {{"name", s.name}, {"path", s.source_path}, {"hash", "fnv1a64:" + hex64(scenario_hash_)}};
+  j["scenario"]["file_hash"] = file_hash_ ? nlohmann::ordered_json("fnv1a64:" + hex64(*file_hash_)) : nlohmann::ordered_json();
+  j["seed"] = s.run.seed;
+  j["outcome"] = running ? "running" : std::string(outcomeName(r.outcome));
+  if (r.outcome == RunOutcome::Interrupted && !running) j["interrupted_by"] = signalName(r.signal);
+  j["time_to_goal_s"] = r.time_to_goal ? nlohmann::ordered_json(*r.time_to_goal) : nlohmann::ordered_json();
+  j["ticks"] = r.ticks;
+  j["sim_time_s"] = r.sim_time;
+  j["time_limit_s"] = s.run.time_limit;
+  j["sheep"] = world_.sheepCount();
+  j["shepherds"] = world_.shepherdCount();
+  j["sheep_in_goal"] = world_.sheepInGoal();
+  j["wall_time_s"] = r.wall_seconds;
+  j["real_time_factor"] = r.wall_seconds > 0 ? r.sim_time / r.wall_seconds : 0.0;
+  j["ticks_per_second"] = r.wall_seconds > 0 ? static_cast<double>(r.ticks) / r.wall_seconds : 0.0;
+  j["labelling_calls"] = r.identify.count;
+  j["metrics_rows"] = r.metrics_rows;
+  j["trajectory_records"] = r.trajectory_records;
+  j["timing"] = {{"sense", phaseJson(r.sense)},       {"identify", phaseJson(r.identify)},
+                 {"behaviours", phaseJson(r.behaviours)}, {"physics", phaseJson(r.physics)},
+                 {"output", phaseJson(r.output)},     {"tick", phaseJson(r.tick)}};
+  j["files"] = {{"scenario", "scenario.yaml"},
+                {"metrics", "metrics.csv"},
+                {"trajectory", s.output.trajectory ? nlohmann::ordered_json("trajectory.bin") : nlohmann::ordered_json()}};
+  writeFileAtomic(options_.out_dir / "summary.json", j.dump(2) + "\n");
+}
+
+}  // namespace sim

@@ -1,0 +1,303 @@
+#include "sim/trajectory.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "sim/scenario_loader.hpp"
+
+namespace sim {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "trajectory I/O assumes a little-endian host");
+
+constexpr char kMagic[8] = {'H', 'E', 'R', 'D', 'T', 'R', 'J', '\0'};
+constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kRecordMagic = 0x44524352;  // "RCRD" in file byte order
+constexpr std::size_t kFixedHeaderBytes = 72;
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+// A record larger than this is taken as corruption rather than allocated.
+constexpr std::uint32_t kMaxRecordBytes = 1u << 30;
+
+template <class T>
+void put(std::string& out, T value) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+// Reads fixed-size values from a payload; `ok` turns false on overrun.
+class Cursor {
+ public:
+  Cursor(const char* data, std::size_t size) : data_(data), size_(size) {}
+  template <class T>
+  T get() {
+    T value{};
+    if (pos_ + sizeof(T) > size_) {
+      ok_ = false;
+      return value;
+    }
+    std::memcpy(&value, data_ + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return value;
+  }
+  /// A count of elements of `element_bytes` each that must still fit in the payload.
+  std::uint32_t count(std::size_t element_bytes) {
+    const auto n = get<std::uint32_t>();
+    if (static_cast<std::size_t>(n) * element_bytes > size_ - std::min(pos_, size_)) {
+      ok_ = false;
+      return 0;
+    }
+    return n;
+  }
+  bool ok() const { return ok_; }
+  bool atEnd() const { return pos_ == size_; }
+
+ private:
+  const char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+  bool ok_ = true;
+};
+
+void writeAll(int fd, const std::string& bytes, const std::filesystem::path& path) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw std::runtime_error(path.string() + ": write failed: " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+TrajectoryHeader TrajectoryHeader::of(const World& world, std::uint64_t scenario_hash) {
+  TrajectoryHeader h;
+  const Scenario& s = world.scenario();
+  h.sheep = world.sheepCount();
+  h.shepherds = world.shepherdCount();
+  h.arena_size = s.world.size;
+  h.control_hz = s.world.control_hz;
+  h.record_every = s.output.trajectory_every;
+  h.seed = s.run.seed;
+  h.scenario_hash = scenario_hash;
+  for (int i = 0; i < h.sheep + h.shepherds; ++i) h.radii.push_back(world.robotRadius(i));
+  return h;
+}
+
+TrajectoryRecord TrajectoryRecord::of(const World& world, const TickReport* report) {
+  TrajectoryRecord r;
+  r.tick = world.tick();
+  r.time = world.time();
+  r.sheep_in_goal = world.sheepInGoal();
+  const auto poses = world.poses();
+  r.poses.assign(poses.begin(), poses.end());
+  if (report != nullptr && report->identified && report->identification != nullptr) {
+    r.views = report->identification->views;
+  }
+  return r;
+}
+
+TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, const TrajectoryHeader& header)
+    : path_(path), robots_(static_cast<std::size_t>(header.sheep + header.shepherds)) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(path.string() + ": cannot open for writing: " + std::strerror(errno));
+  std::string out(kMagic, sizeof(kMagic));
+  put(out, kVersion);
+  put(out, static_cast<std::uint32_t>(kFixedHeaderBytes + 8 * header.radii.size()));
+  put(out, header.sheep);
+  put(out, header.shepherds);
+  put(out, header.arena_size.x);
+  put(out, header.arena_size.y);
+  put(out, header.control_hz);
+  put(out, header.record_every);
+  put(out, std::uint32_t{0});
+  put(out, header.seed);
+  put(out, header.scenario_hash);
+  for (double r : header.radii) put(out, r);
+  writeAll(fd_, out, path_);
+}
+
+TrajectoryWriter::~TrajectoryWriter() {
+  if (fd_ < 0) return;
+  try {
+    flush();
+  } catch (const std::exception&) {
+    // A destructor cannot report; callers that care call flush() themselves.
+  }
+  ::close(fd_);
+}
+
+void TrajectoryWriter::append(const TrajectoryRecord& record) {
+  std::string payload;
+  put(payload, record.tick);
+  put(payload, record.time);
+  put(payload, record.sheep_in_goal);
+  put(payload, static_cast<std::uint32_t>(record.views.size()));
+  for (std::size_t i = 0; i < robots_; ++i) {
+    const behaviors::Pose p = i < record.poses.size() ? record.poses[i] : behaviors::Pose{};
+    put(payload, p.x);
+    put(payload, p.y);
+    put(payload, p.theta);
+  }
+  for (const IdentifyView& v : record.views) {
+    put(payload, static_cast<std::uint32_t>(v.shepherds.size()));
+    for (std::int32_t s : v.shepherds) put(payload, s);
+    put(payload, static_cast<std::uint32_t>(v.observers.size()));
+    for (const flockid::Observer& o : v.observers) {
+      put(payload, o.position.x);
+      put(payload, o.position.y);
+      put(payload, o.vision_radius);
+    }
+    const std::size_t n = v.sheep_ids.size();
+    put(payload, static_cast<std::uint32_t>(n));
+    for (std::int32_t id : v.sheep_ids) put(payload, id);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = i < v.positions.size() ? v.positions[i] : Vec2{};
+      put(payload, p.x);
+      put(payload, p.y);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      put(payload, i < v.labels.flock_of.size() ? v.labels.flock_of[i] : flockid::kUnseen);
+    }
+    put(payload, static_cast<std::uint32_t>(v.labels.flocks.size()));
+    for (const flockid::Flock& f : v.labels.flocks) {
+      put(payload, f.id);
+      put(payload, f.members);
+      put(payload, f.centre.x);
+      put(payload, f.centre.y);
+      put(payload, f.enclosing.centre.x);
+      put(payload, f.enclosing.centre.y);
+      put(payload, f.enclosing.radius);
+    }
+  }
+  put(buffer_, kRecordMagic);
+  put(buffer_, static_cast<std::uint32_t>(payload.size() + 8));
+  buffer_ += payload;
+  put(buffer_, fnv1a64(payload));
+  ++records_;
+  if (buffer_.size() >= kFlushBytes) flush();
+}
+
+void TrajectoryWriter::flush() {
+  if (buffer_.empty()) return;
+  writeAll(fd_, buffer_, path_);
+  buffer_.clear();
+}
+
+TrajectoryReader::TrajectoryReader(const std::filesystem::path& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "rb");
+  if (file_ == nullptr) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
+  std::string fixed(kFixedHeaderBytes, '\0');
+  const auto fail = [&](const std::string& what) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw std::runtime_error(path.string() + ": " + what);
+  };
+  if (std::fread(fixed.data(), 1, fixed.size(), file_) != fixed.size()) fail("too short for a trajectory header");
+  if (std::memcmp(fixed.data(), kMagic, sizeof(kMagic)) != 0) fail("not a herdsim trajectory file");
+  Cursor c(fixed.data() + sizeof(kMagic), fixed.size() - sizeof(kMagic));
+  const auto version = c.get<std::uint32_t>();
+  if (version != kVersion) fail("unsupported trajectory version " + std::to_string(version));
+  const auto header_size = c.get<std::uint32_t>();
+  header_.sheep = c.get<std::int32_t>();
+  header_.shepherds = c.get<std::int32_t>();
+  header_.arena_size.x = c.get<double>();
+  header_.arena_size.y = c.get<double>();
+  header_.control_hz = c.get<double>();
+  header_.record_every = c.get<std::int32_t>();
+  (void)c.get<std::uint32_t>();
+  header_.seed = c.get<std::uint64_t>();
+  header_.scenario_hash = c.get<std::uint64_t>();
+  if (header_.sheep < 0 || header_.shepherds < 0) fail("corrupt header (negative robot count)");
+  const std::size_t robots = static_cast<std::size_t>(header_.sheep) + static_cast<std::size_t>(header_.shepherds);
+  if (header_size < kFixedHeaderBytes + 8 * robots) fail("corrupt header (size)");
+  std::string rest(header_size - kFixedHeaderBytes, '\0');
+  if (std::fread(rest.data(), 1, rest.size(), file_) != rest.size()) fail("truncated header");
+  Cursor r(rest.data(), rest.size());
+  header_.radii.resize(robots);
+  for (double& radius : header_.radii) radius = r.get<double>();
+}
+
+TrajectoryReader::~TrajectoryReader() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+bool TrajectoryReader::next(TrajectoryRecord& record) {
+  if (file_ == nullptr || truncated_) return false;
+  const auto stop = [&](std::string what) {
+    truncated_ = true;
+    problem_ = "record " + std::to_string(records_) + ": " + std::move(what);
+    return false;
+  };
+  char head[8];
+  const std::size_t got = std::fread(head, 1, sizeof(head), file_);
+  if (got == 0) return false;  // clean end of file
+  if (got != sizeof(head)) return stop("truncated record header");
+  Cursor h(head, sizeof(head));
+  if (h.get<std::uint32_t>() != kRecordMagic) return stop("bad record magic");
+  const auto size = h.get<std::uint32_t>();
+  if (size < 8 || size > kMaxRecordBytes) return stop("bad record size");
+  payload_.resize(size);
+  if (std::fread(payload_.data(), 1, size, file_) != size) return stop("truncated record");
+  std::uint64_t checksum = 0;
+  std::memcpy(&checksum, payload_.data() + size - 8, 8);
+  if (fnv1a64(std::string_view(payload_.data(), size - 8)) != checksum) return stop("checksum mismatch");
+
+  Cursor c(payload_.data(), size - 8);
+  const std::size_t robots = header_.radii.size();
+  TrajectoryRecord r;
+  r.tick = c.get<std::int64_t>();
+  r.time = c.get<double>();
+  r.sheep_in_goal = c.get<std::int32_t>();
+  const std::uint32_t views = c.get<std::uint32_t>();
+  r.poses.resize(robots);
+  for (behaviors::Pose& p : r.poses) {
+    p.x = c.get<double>();
+    p.y = c.get<double>();
+    p.theta = c.get<double>();
+  }
+  for (std::uint32_t v = 0; v < views && c.ok(); ++v) {
+    IdentifyView view;
+    view.shepherds.resize(c.count(4));
+    for (std::int32_t& s : view.shepherds) s = c.get<std::int32_t>();
+    view.observers.resize(c.count(24));
+    for (flockid::Observer& o : view.observers) {
+      o.position.x = c.get<double>();
+      o.position.y = c.get<double>();
+      o.vision_radius = c.get<double>();
+    }
+    const std::uint32_t n = c.count(4 + 16 + 4);
+    view.sheep_ids.resize(n);
+    for (std::int32_t& id : view.sheep_ids) id = c.get<std::int32_t>();
+    view.positions.resize(n);
+    for (Vec2& p : view.positions) {
+      p.x = c.get<double>();
+      p.y = c.get<double>();
+    }
+    view.labels.flock_of.resize(n);
+    for (std::int32_t& f : view.labels.flock_of) f = c.get<std::int32_t>();
+    view.labels.flocks.resize(c.count(48));
+    for (flockid::Flock& f : view.labels.flocks) {
+      f.id = c.get<std::int32_t>();
+      f.members = c.get<std::int32_t>();
+      f.centre.x = c.get<double>();
+      f.centre.y = c.get<double>();
+      f.enclosing.centre.x = c.get<double>();
+      f.enclosing.centre.y = c.get<double>();
+      f.enclosing.radius = c.get<double>();
+    }
+    r.views.push_back(std::move(view));
+  }
+  if (!c.ok() || !c.atEnd()) return stop("record contents do not match its size");
+  record = std::move(r);
+  ++records_;
+  return true;
+}
+
+}  // namespace sim

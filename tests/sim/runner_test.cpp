@@ -1,0 +1,166 @@
+#include "sim/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <sstream>
+
+#include "sim/scenario_loader.hpp"
+#include "sim/trajectory.hpp"
+
+namespace {
+
+std::filesystem::path tempDir() {
+  auto dir = std::filesystem::temp_directory_path() /
+             ("herdsim-runner-" + std::to_string(::getpid()) + "-" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) out.push_back(line);
+  return out;
+}
+
+sim::Scenario scenario(std::vector<std::string> overrides = {}) {
+  return sim::loadScenarioFromString(R"(
+world: {size: [16, 16]}
+goal: {centre: [3, 3], radius: 2}
+sheep:
+  count: 10
+  placement: {type: clusters, clusters: [{centre: [10, 10], spread: 0.5, count: 10}]}
+shepherds: {count: 1, start: [[14, 14, 3]], vision_radius: 8}
+run: {time_limit: 1.5}
+output: {metrics_every: 2, trajectory_every: 3}
+)", "runner.yaml", ".", overrides);
+}
+
+// Records the order of calls and stops the run after `stop_after` ticks.
+class Probe final : public sim::TickObserver {
+ public:
+  Probe(std::vector<std::string>& log, std::atomic<int>* stop, std::int64_t stop_after)
+      : log_(log), stop_(stop), stop_after_(stop_after) {}
+  void begin(const sim::World& world, const std::filesystem::path& dir) override {
+    log_.push_back("begin " + std::to_string(world.tick()) + (std::filesystem::is_directory(dir) ? " dir" : ""));
+  }
+  void tick(const sim::World& world, const sim::TickReport& report) override {
+    EXPECT_EQ(report.tick + 1, world.tick());
+    log_.push_back("tick " + std::to_string(world.tick()));
+    if (stop_ != nullptr && world.tick() == stop_after_) stop_->store(SIGINT);
+  }
+  void end(const sim::World& world, sim::RunOutcome outcome) override {
+    log_.push_back("end " + std::to_string(world.tick()) + " " + std::string(sim::outcomeName(outcome)));
+  }
+
+ private:
+  std::vector<std::string>& log_;
+  std::atomic<int>* stop_;
+  std::int64_t stop_after_;
+};
+
+TEST(Runner, RunsToTheTimeLimitAndWritesEveryOutput) {
+  const auto dir = tempDir();
+  sim::World world(scenario());
+  sim::RunOptions options;
+  options.out_dir = dir;
+  options.version = "test-version";
+  sim::Runner runner(world, options);
+  std::vector<std::string> log;
+  runner.addObserver(std::make_unique<Probe>(log, nullptr, 0));
+  const sim::RunResult result = runner.run();
+
+  EXPECT_EQ(result.outcome, sim::RunOutcome::TimeLimit);
+  EXPECT_EQ(result.ticks, 15);
+  ASSERT_EQ(log.size(), 17u);
+  EXPECT_EQ(log.front(), "begin 0 dir");
+  EXPECT_EQ(log[1], "tick 1");
+  EXPECT_EQ(log.back(), "end 15 time_limit");
+
+  // metrics.csv: header plus one row every 2 ticks.
+  const auto rows = lines(slurp(dir / "metrics.csv"));
+  ASSERT_EQ(rows.size(), 1u + 15 / 2);
+  EXPECT_EQ(rows[0], sim::metricsHeader());
+  EXPECT_TRUE(rows[1].starts_with("2,0.200000,")) << rows[1];
+  EXPECT_EQ(result.metrics_rows, 7);
+
+  // trajectory.bin: the initial state plus every third tick.
+  sim::TrajectoryReader reader(dir / "trajectory.bin");
+  sim::TrajectoryRecord record;
+  std::vector<std::int64_t> ticks;
+  while (reader.next(record)) ticks.push_back(record.tick);
+  EXPECT_FALSE(reader.truncated());
+  EXPECT_EQ(ticks, (std::vector<std::int64_t>{0, 3, 6, 9, 12, 15}));
+
+  // scenario.yaml is the resolved scenario and its hash is in summary.json.
+  const std::string yaml = slurp(dir / "scenario.yaml");
+  EXPECT_EQ(yaml, sim::dumpScenario(world.scenario()));
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["outcome"], "time_limit");
+  EXPECT_EQ(summary["herdsim_version"], "test-version");
+  EXPECT_EQ(summary["ticks"], 15);
+  EXPECT_EQ(summary["trajectory_records"], 6);
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "fnv1a64:%016llx", static_cast<unsigned long long>(sim::fnv1a64(yaml)));
+  EXPECT_EQ(summary["scenario"]["hash"], hash);
+  EXPECT_TRUE(summary["time_to_goal_s"].is_null());
+  EXPECT_EQ(summary["timing"]["physics"]["count"], 15);
+}
+
+TEST(Runner, StopRequestEndsTheRunAfterTheCurrentTick) {
+  const auto dir = tempDir();
+  sim::World world(scenario({"output.trajectory_every=1", "output.metrics_every=1"}));
+  std::atomic<int> stop{0};
+  sim::RunOptions options;
+  options.out_dir = dir;
+  options.stop = &stop;
+  sim::Runner runner(world, options);
+  std::vector<std::string> log;
+  runner.addObserver(std::make_unique<Probe>(log, &stop, 4));
+  const sim::RunResult result = runner.run();
+  EXPECT_EQ(result.outcome, sim::RunOutcome::Interrupted);
+  EXPECT_EQ(result.signal, SIGINT);
+  EXPECT_EQ(result.ticks, 4);
+  EXPECT_EQ(log.back(), "end 4 interrupted");
+  EXPECT_EQ(lines(slurp(dir / "metrics.csv")).size(), 5u);
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["outcome"], "interrupted");
+  EXPECT_EQ(summary["interrupted_by"], "SIGINT");
+  EXPECT_EQ(summary["ticks"], 4);
+}
+
+TEST(Runner, IdentifiedFlocksMergesViewsFirstViewFirst) {
+  sim::Identification ident;
+  sim::IdentifyView a, b;
+  a.sheep_ids = {0, 2};
+  a.labels.flock_of = {0, 1};
+  a.labels.flocks.resize(2);
+  b.sheep_ids = {2, 3};
+  b.labels.flock_of = {0, 0};
+  b.labels.flocks.resize(1);
+  ident.views = {a, b};
+  EXPECT_EQ(sim::identifiedFlocks(ident, 5), (std::vector<std::int32_t>{0, flockid::kUnseen, 1, 2, flockid::kUnseen}));
+}
+
+TEST(Progress, LinesShowSimTimeRateRtfAndEta) {
+  sim::ProgressReporter plain(sim::ProgressMode::Plain, 100.0, stderr);
+  EXPECT_EQ(plain.line(500, 50.0, 5.0), "herdsim: 50.0/100.0 s sim (50%), 500 ticks, 100 ticks/s, RTF 10.0x, ETA 0:05");
+  sim::ProgressReporter bar(sim::ProgressMode::Bar, 100.0, stderr);
+  EXPECT_EQ(bar.line(250, 25.0, 1.0), "[######..................]  25.0%  25.0/100.0 s sim  250 ticks/s  RTF 25.0x  ETA 0:03");
+}
+
+}  // namespace
