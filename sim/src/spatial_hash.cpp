@@ -9,9 +9,13 @@ namespace sim {
 
 namespace {
 
-bool closer(const HashHit& a, const HashHit& b) {
-  return a.distance2 < b.distance2 || (a.distance2 == b.distance2 && a.index < b.index);
-}
+/// Strict order by (distance, index); a functor so that the heap operations inline it.
+struct Closer {
+  bool operator()(const HashHit& a, const HashHit& b) const {
+    return a.distance2 < b.distance2 || (a.distance2 == b.distance2 && a.index < b.index);
+  }
+};
+constexpr Closer closer{};
 
 }  // namespace
 
@@ -105,6 +109,7 @@ void SpatialHash::kNearest(flockid::Vec2 centre, int k, std::int32_t exclude,
       const double dx = points_[static_cast<std::size_t>(i)].x - centre.x;
       const double dy = points_[static_cast<std::size_t>(i)].y - centre.y;
       const HashHit hit{i, dx * dx + dy * dy};
+      if (heap.size() == want && hit.distance2 > heap.front().distance2) continue;  // common case
       if (heap.size() < want) {
         heap.push_back(hit);
         std::push_heap(heap.begin(), heap.end(), closer);

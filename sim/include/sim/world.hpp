@@ -5,11 +5,13 @@
 //
 // One control tick, controlTick(), runs these phases in this order:
 //   1. sense      every robot's sensors, from the state at the start of the tick:
-//                 neighbours (each sheep: its n_nearest nearest sheep plus every sheep within
-//                 the repulsion radius, and the shepherds within the detection radius; own
-//                 uniform-grid spatial hash), vision (each shepherd: sheep and other shepherds
-//                 within vision_radius, optional noise and occlusion by static obstacles),
-//                 ranger (N rays; robots and static geometry).
+//                 neighbours (Strömbom sheep only: the n_nearest nearest sheep plus every
+//                 sheep within the repulsion radius ra, and the shepherds within the
+//                 detection radius rs; own uniform-grid spatial hash), vision (each shepherd:
+//                 sheep and other shepherds within vision_radius, inclusive, by true
+//                 distance; optional position noise and occlusion by static obstacles),
+//                 ranger (N rays from the robot's centre; other robots as exact circles,
+//                 static geometry by Box2D ray casts, skipped when none is within range).
 //   2. identify   the shepherds' flock identification (flockid) on what they saw, every
 //                 flockid.every ticks (individual view: one labelling per shepherd; shared:
 //                 one labelling of the union of the views, every shepherd an observer),
