@@ -72,6 +72,18 @@ void unite(TeamFlock& into, const TrackedFlock& flock) {
 
 }  // namespace
 
+Vec2 freePointToward(const OccupancyGrid* grid, Vec2 point, Vec2 toward) {
+  if (grid == nullptr || grid->empty() || !grid->blockedAt(point)) return point;
+  const double length = distance(point, toward);
+  const double step = 0.5 * grid->cell_size;
+  const Vec2 dir = unit(toward - point);
+  for (double t = step; t <= length; t += step) {
+    const Vec2 q = point + t * dir;
+    if (!grid->blockedAt(q)) return q;
+  }
+  return point;
+}
+
 ShepherdTeam::ShepherdTeam(int shepherds) : members_(static_cast<std::size_t>(std::max(shepherds, 0))) {}
 
 Vec2 aroundDisc(Vec2 self, Vec2 target, Vec2 centre, double radius, double margin) {
@@ -318,9 +330,13 @@ void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
     Member& leader = members_[static_cast<std::size_t>(crew.front())];
     const Vec2 heading_for = flockWaypoint(leader, observations[static_cast<std::size_t>(crew.front())].obstacles,
                                            c, r, goal, params);
-    const std::vector<Vec2> slots = params.formation == Formation::Arc
+    std::vector<Vec2> slots = params.formation == Formation::Arc
                                         ? arcFormation(c, r, heading_for, params.offset, params.arc_span, k)
                                         : lineFormation(c, r, heading_for, params.offset, k);
+    // Slots inside obstacles (or off the arena) move toward the flock until free, so that
+    // every slot is reachable and on the flock's side of a thin wall.
+    const OccupancyGrid* grid = observations[static_cast<std::size_t>(crew.front())].obstacles;
+    for (Vec2& slot : slots) slot = freePointToward(grid, slot, c);
     std::vector<Vec2> positions;
     for (int s : crew) positions.push_back(observations[static_cast<std::size_t>(s)].pose.position());
     const std::vector<int> seat = assignGreedy(positions, slots);

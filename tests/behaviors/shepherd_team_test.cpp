@@ -247,6 +247,21 @@ TEST(ShepherdTeam, PlansAroundStaticObstacles) {
   EXPECT_GT(aim.y, 14.0);  // heading for the wall's end at y = 30 m
 }
 
+TEST(ShepherdTeam, BlockedTargetsMoveTowardTheFlockUntilFree) {
+  OccupancyGrid grid;
+  grid.width = grid.height = 40;
+  grid.cell_size = 0.5;
+  grid.occupied.assign(40 * 40, 0);
+  for (int x = 0; x < 40; ++x) grid.occupied[static_cast<std::size_t>(20) * 40 + x] = 1;  // wall y in [10, 10.5)
+  // A point just inside the wall, flock above: the free point is above the wall, not below.
+  const Vec2 p = freePointToward(&grid, {5.0, 10.2}, {5.0, 14.0});
+  EXPECT_FALSE(grid.blockedAt(p));
+  EXPECT_GE(p.y, 10.5);
+  EXPECT_LT(p.y, 11.0);
+  EXPECT_EQ(freePointToward(&grid, {5.0, 3.0}, {5.0, 14.0}), (Vec2{5.0, 3.0}));
+  EXPECT_EQ(freePointToward(nullptr, {5.0, 10.2}, {5.0, 14.0}), (Vec2{5.0, 10.2}));
+}
+
 TEST(ShepherdTeam, DrivesTheFlockAlongARouteWhenAWallHidesTheGoal) {
   // Wall x in [19.5, 20.5] m, y in [0, 30) m; flock right of it, goal left of it.
   OccupancyGrid grid;

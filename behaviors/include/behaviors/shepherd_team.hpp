@@ -19,7 +19,8 @@
 //     they worked last tick while its quota allows (member overlap), then the closest
 //     (shepherd, flock) pairs are taken; a shepherd left over joins its nearest visible flock.
 //  3. Targets: one shepherd -> the steering point; k > 1 -> line (or arc) formation targets,
-//     assigned greedily by distance (formation.hpp). Once every shepherd of the flock is
+//     assigned greedily by distance (formation.hpp); a target inside an obstacle moves
+//     toward the flock centre until free (freePointToward). Once every shepherd of the flock is
 //     within formed_tolerance of its target the formation is formed and advances `push`
 //     toward the goal (the shepherds close in and the flock moves off); it stays formed
 //     while everyone is within formed_tolerance + push of the un-advanced targets.
@@ -104,6 +105,10 @@ class ShepherdTeam {
 /// the tangent point on the side of the target (or along the disc's rim when inside
 /// radius + margin). `margin` (m) is the extra ring the robot keeps to.
 Vec2 aroundDisc(Vec2 self, Vec2 target, Vec2 centre, double radius, double margin);
+
+/// `point` when it is free on `grid` (or there is no grid), else the first free point on the
+/// segment from `point` toward `toward` (sampled every half cell); `point` when none is.
+Vec2 freePointToward(const OccupancyGrid* grid, Vec2 point, Vec2 toward);
 
 /// Seats per flock: the first m = min(seats, F) flocks (already ranked) get one each, the
 /// other seats - m go out in proportion to `sizes` (largest remainder; ties: rank).
