@@ -12,7 +12,7 @@ namespace sim {
 
 void World::Impl::behave() {
   const std::size_t S = static_cast<std::size_t>(sheep_count), H = static_cast<std::size_t>(shepherd_count);
-  const double now = static_cast<double>(tick) * control_dt;
+  const double now = static_cast<double>(tick) / scenario.world.control_hz;
   auto scanOf = [&](std::size_t r) {
     const RangerConfig& rc = *robots[r].ranger;
     behaviors::RangerScan scan;

@@ -116,7 +116,7 @@ TickReport World::controlTick() {
   ++w.tick;
   w.updateState();
   const auto t5 = Clock::now();
-  report.time = w.tick * w.control_dt;
+  report.time = time();
   report.phases = {microseconds(t0, t1), microseconds(t1, t2), microseconds(t2, t3),
                    microseconds(t3, t4), microseconds(t0, t5)};
   report.identification = &w.identification;
@@ -170,7 +170,7 @@ void World::Impl::updateState() {
 
 const Scenario& World::scenario() const { return impl_->scenario; }
 std::int64_t World::tick() const { return impl_->tick; }
-double World::time() const { return impl_->tick * impl_->control_dt; }
+double World::time() const { return static_cast<double>(impl_->tick) / impl_->scenario.world.control_hz; }
 int World::sheepCount() const { return impl_->sheep_count; }
 int World::shepherdCount() const { return impl_->shepherd_count; }
 std::span<const behaviors::Pose> World::poses() const { return impl_->poses; }
