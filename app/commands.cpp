@@ -8,6 +8,7 @@ void registerCommands(CLI::App& app, int& exit_code) {
   registerValidate(app, exit_code);
   registerSchema(app, exit_code);
   registerLabel(app, exit_code);
+  registerExperiment(app, exit_code);
 }
 
 }  // namespace herdsim::app

@@ -19,4 +19,7 @@ void registerValidate(CLI::App& app, int& exit_code);
 /// `herdsim schema`: every scenario key; `--markdown` prints scenarios/README.md.
 void registerSchema(CLI::App& app, int& exit_code);
 
+/// `herdsim experiment standalone|paper` and `herdsim compare`: the study's experiments.
+void registerExperiment(CLI::App& app, int& exit_code);
+
 }  // namespace herdsim::app

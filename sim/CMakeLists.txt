@@ -18,6 +18,7 @@ herdsim_add_library(sim
     src/world.cpp
     src/image_io.cpp
     src/npy.cpp
+    src/stop_signals.cpp
   DEPS behaviors flockid
   PRIVATE_DEPS box2d::box2d yaml-cpp PNG::PNG
 )
