@@ -22,4 +22,7 @@ void registerSchema(CLI::App& app, int& exit_code);
 /// `herdsim experiment standalone|paper` and `herdsim compare`: the study's experiments.
 void registerExperiment(CLI::App& app, int& exit_code);
 
+/// `herdsim sweep`: a parameter grid x seeds, locally, as Slurm array shards or over MPI.
+void registerSweep(CLI::App& app, int& exit_code);
+
 }  // namespace herdsim::app

@@ -17,3 +17,8 @@ herdsim_add_bench(bench_world SOURCES world_bench.cpp DEPS sim)
 
 # Off-screen rendering and PNG frame export (render only, encode only, whole export).
 herdsim_add_bench(bench_render SOURCES render_bench.cpp DEPS render)
+
+# Sweep throughput (runs/min) with -j 1 and -j 2: real `herdsim run` child processes.
+herdsim_add_bench(bench_sweep SOURCES sweep_bench.cpp DEPS sim)
+target_compile_definitions(bench_sweep PRIVATE HERDSIM_BIN_PATH="$<TARGET_FILE:herdsim>")
+add_dependencies(bench_sweep herdsim)

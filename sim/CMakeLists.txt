@@ -23,6 +23,21 @@ herdsim_add_library(sim
   PRIVATE_DEPS box2d::box2d yaml-cpp PNG::PNG
 )
 
+# Sweeps (`herdsim sweep`): grid expansion, child-process runs, tables; MPI optional.
+find_package(nlohmann_json REQUIRED)
+target_sources(sim PRIVATE
+  src/sweep.cpp src/sweep_mpi.cpp src/sweep_processes.cpp src/sweep_results.cpp
+  src/sweep_runner.cpp src/sweep_spec.cpp)
+target_link_libraries(sim PRIVATE nlohmann_json::nlohmann_json)
+find_package(MPI QUIET COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(sim PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sim PRIVATE HERDSIM_HAVE_MPI)
+  message(STATUS "herdsim: MPI found (herdsim sweep --mpi enabled)")
+else()
+  message(STATUS "herdsim: MPI not found (herdsim sweep --mpi disabled)")
+endif()
+
 # Headless runs (`herdsim run`): the run loop, its outputs (metrics, summary, trajectory), progress.
 find_package(nlohmann_json REQUIRED)
 target_sources(sim PRIVATE src/runner.cpp src/trajectory.cpp src/progress.cpp)

@@ -1,0 +1,81 @@
+// Sweep throughput: runs per minute of a small real sweep (16 runs of a 20-sheep scenario,
+// each a `herdsim run` child process) with -j 1, 2, ... and the parallel efficiency
+// (runs/min at -j N) / (N x runs/min at -j 1), which bench/results/sweep.md records.
+//
+//   ./build/bench/bench_sweep --benchmark_min_time=1x   (one sweep per -j; several repetitions
+//                                                        with --benchmark_repetitions=3)
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/sweep.hpp"
+#include "sim/sweep_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// 20 sheep in two flocks and one herding shepherd for 8 simulated seconds, no trajectory:
+// about a quarter of a second of wall time per run on this machine.
+const char* kScenario =
+    "name: bench-small\n"
+    "world: {size: [20, 20]}\n"
+    "goal: {shape: circle, centre: [3, 3], radius: 2.5}\n"
+    "sheep:\n"
+    "  count: 20\n"
+    "  placement:\n"
+    "    type: clusters\n"
+    "    clusters:\n"
+    "      - {centre: [12, 14], spread: 0.8, count: 12}\n"
+    "      - {centre: [16, 8], spread: 0.8, count: 8}\n"
+    "  behavior: strombom\n"
+    "shepherds: {count: 1, start: [[18, 18, 3.14159]], behavior: herd}\n"
+    "run: {time_limit: 8}\n"
+    "output: {trajectory: false}\n";
+
+const char* kSweep =
+    "scenario: small.yaml\n"
+    "parameters:\n"
+    "  sheep.model.n_nearest: [5, 10, 15, 20]\n"
+    "seeds: 4\n";
+
+void BM_SweepThroughput(benchmark::State& state) {
+  const auto jobs = static_cast<std::size_t>(state.range(0));
+  const fs::path dir = fs::temp_directory_path() / ("herdsim-bench-sweep-" + std::to_string(jobs));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "small.yaml") << kScenario;
+  std::ofstream(dir / "sweep.yaml") << kSweep;
+  std::size_t runs = 0;
+  double seconds = 0.0;
+  int round = 0;
+  for (auto _ : state) {
+    sim::SweepOptions options;
+    options.sweep_file = dir / "sweep.yaml";
+    options.out_dir = dir / ("out-" + std::to_string(round++));
+    options.jobs = jobs;
+    options.quiet = true;
+    options.command = sim::herdsimRunCommand(HERDSIM_BIN_PATH, false);
+    std::ostringstream out, err;
+    const auto start = std::chrono::steady_clock::now();
+    const int rc = sim::runSweep(options, out, err);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (rc != 0) {
+      state.SkipWithError(("sweep failed: " + err.str()).c_str());
+      break;
+    }
+    runs += 16;
+  }
+  state.counters["runs"] = static_cast<double>(runs);
+  state.counters["runs_per_min"] = seconds > 0 ? 60.0 * static_cast<double>(runs) / seconds : 0.0;
+  fs::remove_all(dir);
+}
+
+BENCHMARK(BM_SweepThroughput)->ArgName("j")->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

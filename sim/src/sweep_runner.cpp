@@ -1,0 +1,336 @@
+#include "sim/sweep_runner.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/atomic_file.hpp"
+
+namespace sim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string hostName() {
+  char buffer[256] = {};
+  if (::gethostname(buffer, sizeof buffer - 1) != 0) return {};
+  return buffer;
+}
+
+// The last lines of a run's log: what a failed run said before it died.
+std::string logTail(const fs::path& log) {
+  constexpr std::size_t kMaxBytes = 2000;
+  constexpr int kMaxLines = 15;
+  std::string text = readText(log);
+  if (text.size() > kMaxBytes) {
+    text = text.substr(text.size() - kMaxBytes);
+    const auto nl = text.find('\n');
+    if (nl != std::string::npos) text = text.substr(nl + 1);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  int lines = 0;
+  for (std::size_t i = text.size(); i-- > 0;) {
+    if (text[i] == '\n' && ++lines == kMaxLines) {
+      text = text.substr(i + 1);
+      break;
+    }
+  }
+  return text;
+}
+
+// The run's own word on whether it ended: summary.json says "running" until the end and
+// "interrupted" when it was stopped.
+bool summaryUnfinished(const fs::path& dir) {
+  try {
+    const json summary = json::parse(readText(dir / "summary.json"));
+    const auto it = summary.find("outcome");
+    if (it == summary.end() || !it->is_string()) return false;
+    const std::string outcome = it->get<std::string>();
+    return outcome == "interrupted" || outcome == "running";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+void finishRunDir(const fs::path& partial, const fs::path& final_dir, const SweepRunRecord& record) {
+  writeFileAtomic(partial / "run.json", runRecordJson(record));
+  std::error_code ec;
+  fs::remove_all(final_dir, ec);
+  fs::rename(partial, final_dir, ec);
+  if (ec) throw std::runtime_error(final_dir.string() + ": cannot rename the finished run into place: " + ec.message());
+}
+
+}  // namespace
+
+std::string runRecordJson(const SweepRunRecord& r) {
+  ordered_json j;
+  j["run"] = r.index;
+  j["point"] = r.point_id;
+  j["seed"] = r.seed;
+  j["status"] = r.status;
+  j["exit_code"] = r.exit_code;
+  j["signal"] = r.signal;
+  j["wall_s"] = r.wall_s;
+  j["host"] = r.host;
+  j["error"] = r.error;
+  return j.dump(2) + "\n";
+}
+
+std::optional<SweepRunRecord> parseRunRecord(const std::string& text) {
+  try {
+    const json j = json::parse(text);
+    SweepRunRecord r;
+    r.index = j.at("run").get<std::size_t>();
+    r.point_id = j.at("point").get<std::string>();
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.status = j.at("status").get<std::string>();
+    r.exit_code = j.value("exit_code", -1);
+    r.signal = j.value("signal", 0);
+    r.wall_s = j.value("wall_s", 0.0);
+    r.host = j.value("host", std::string());
+    r.error = j.value("error", std::string());
+    if (r.status != "ok" && r.status != "failed" && r.status != "invalid") return std::nullopt;
+    return r;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<SweepRunRecord> readRunRecord(const fs::path& run_dir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(run_dir / "run.json", ec)) return std::nullopt;
+  return parseRunRecord(readText(run_dir / "run.json"));
+}
+
+fs::path runDir(const fs::path& out_dir, const SweepPlan& plan, const SweepRun& run) {
+  return out_dir / "runs" / plan.runPath(run);
+}
+
+fs::path partialRunDir(const fs::path& out_dir, const SweepPlan& plan, const SweepRun& run) {
+  fs::path p = runDir(out_dir, plan, run);
+  p += ".partial";
+  return p;
+}
+
+RunState runState(const fs::path& out_dir, const SweepPlan& plan, const SweepRun& run, SweepRunRecord* record) {
+  std::error_code ec;
+  if (const auto r = readRunRecord(runDir(out_dir, plan, run)); r && r->index == run.index && r->seed == run.seed) {
+    if (record) *record = *r;
+    return RunState::Done;
+  }
+  if (fs::exists(partialRunDir(out_dir, plan, run), ec)) return RunState::Partial;
+  return RunState::Absent;
+}
+
+SweepCommand herdsimRunCommand(fs::path exe, bool frames) {
+  return [exe = std::move(exe), frames](const SweepPlan& plan, const SweepRun& run, const fs::path& dir) {
+    std::vector<std::string> argv{exe.string(), "run", plan.spec.scenario.string(), "--out", dir.string(),
+                                  "--seed", std::to_string(run.seed)};
+    for (const std::string& o : plan.overrides(run)) {
+      argv.push_back("--set");
+      argv.push_back(o);
+    }
+    argv.push_back("--set");
+    argv.push_back(frames ? "output.frames=true" : "output.frames=false");
+    argv.push_back("--quiet");
+    return argv;
+  };
+}
+
+SweepExecResult executeRuns(const SweepPlan& plan, const fs::path& out_dir,
+                            const std::function<std::optional<std::size_t>()>& next, const SweepExecOptions& options) {
+  SweepExecResult result;
+  ChildPool pool(options.jobs);
+  const std::string host = options.worker.empty() ? hostName() : options.worker;
+  bool exhausted = false;
+  bool stopping = false;
+
+  auto finish = [&](std::size_t index, const ChildExit& exit) {
+    const SweepRun& run = plan.runs[index];
+    const fs::path partial = partialRunDir(out_dir, plan, run);
+    std::string missing;
+    for (const std::string& name : options.required_outputs) {
+      std::error_code ec;
+      if (!fs::is_regular_file(partial / name, ec)) missing += (missing.empty() ? "" : ", ") + name;
+    }
+    const bool interrupted = summaryUnfinished(partial);
+    const bool complete = exit.ok() && missing.empty() && !interrupted;
+    if (stopping && !complete) {
+      // Stopped by our own forwarded signal: not done, --resume redoes it.
+      ++result.interrupted;
+      return;
+    }
+    SweepRunRecord record;
+    record.index = index;
+    record.point_id = plan.points[run.point].id;
+    record.seed = run.seed;
+    record.exit_code = exit.exit_code;
+    record.signal = exit.signal;
+    record.wall_s = exit.wall_s;
+    record.host = host;
+    record.status = complete ? "ok" : "failed";
+    if (!complete) {
+      std::string why = exit.describe();
+      if (exit.ok() && interrupted) why = "exit status 0 but summary.json says the run did not end";
+      else if (exit.ok()) why = "exit status 0 but missing " + missing;
+      const std::string tail = logTail(partial / "log.txt");
+      record.error = tail.empty() ? why : why + "\n" + tail;
+      ++result.failed;
+    }
+    finishRunDir(partial, runDir(out_dir, plan, run), record);
+    ++result.finished;
+    if (options.on_finished) options.on_finished(record);
+  };
+
+  for (;;) {
+    if (const int signal = SweepSignals::stopSignal(); signal != 0 && !stopping) {
+      stopping = true;
+      result.stop_signal = signal;
+      pool.signalAll(signal);
+    }
+    while (!stopping && !exhausted && !pool.full()) {
+      const std::optional<std::size_t> index = next();
+      if (!index) {
+        exhausted = true;
+        break;
+      }
+      const SweepRun& run = plan.runs.at(*index);
+      const fs::path partial = partialRunDir(out_dir, plan, run);
+      std::error_code ec;
+      fs::remove_all(partial, ec);
+      fs::create_directories(partial, ec);
+      if (ec) throw std::runtime_error(partial.string() + ": cannot create the run directory: " + ec.message());
+      pool.start(*index, options.command(plan, run, partial), partial / "log.txt");
+    }
+    const bool keep_going = options.on_idle ? options.on_idle() : false;
+    if (pool.empty() && (exhausted || stopping) && !keep_going) break;
+    for (const auto& [index, exit] : pool.wait(std::chrono::milliseconds(options.poll_ms))) finish(index, exit);
+  }
+  return result;
+}
+
+void recordInvalidRun(const SweepPlan& plan, const fs::path& out_dir, const SweepRun& run, const std::string& error) {
+  const fs::path partial = partialRunDir(out_dir, plan, run);
+  std::error_code ec;
+  fs::remove_all(partial, ec);
+  fs::create_directories(partial, ec);
+  if (ec) throw std::runtime_error(partial.string() + ": cannot create the run directory: " + ec.message());
+  SweepRunRecord record;
+  record.index = run.index;
+  record.point_id = plan.points[run.point].id;
+  record.seed = run.seed;
+  record.status = "invalid";
+  record.host = hostName();
+  record.error = error;
+  finishRunDir(partial, runDir(out_dir, plan, run), record);
+}
+
+void openSweepDir(const SweepPlan& plan, const fs::path& out_dir, SweepDirMode mode) {
+  const fs::path manifest = out_dir / "sweep.json";
+  std::error_code ec;
+  const bool exists = fs::is_regular_file(manifest, ec);
+  const json mine = json::parse(plan.fingerprint());
+  if (exists) {
+    json theirs;
+    try {
+      theirs = json::parse(readText(manifest)).at("plan");
+    } catch (const std::exception&) {
+      throw std::runtime_error(manifest.string() + ": not a herdsim sweep manifest");
+    }
+    if (mode == SweepDirMode::Fresh) {
+      throw std::runtime_error(out_dir.string() +
+                               " already holds a sweep; continue it with --resume or choose another --out");
+    }
+    if (theirs != mine) {
+      std::string what = "its plan";
+      for (const char* key : {"scenario", "scenario_hash", "parameters", "overrides", "seeds"}) {
+        if (theirs.value(key, json()) != mine.value(key, json())) {
+          what = key;
+          break;
+        }
+      }
+      throw std::runtime_error(out_dir.string() + " holds a different sweep (" + what +
+                               " differs from this sweep file); use another --out");
+    }
+    return;
+  }
+  if (mode == SweepDirMode::Collect) {
+    throw std::runtime_error(out_dir.string() + " holds no sweep (no sweep.json); run the sweep or its shards first");
+  }
+  fs::create_directories(out_dir / "runs", ec);
+  if (ec) throw std::runtime_error(out_dir.string() + ": cannot create: " + ec.message());
+  ordered_json j;
+  j["herdsim_sweep"] = 1;
+  j["sweep_file"] = plan.spec.file.string();
+  j["plan"] = ordered_json::parse(plan.fingerprint());
+  ordered_json points = ordered_json::array();
+  for (const SweepPoint& p : plan.points) {
+    ordered_json values = ordered_json::object();
+    for (std::size_t i = 0; i < plan.spec.parameters.size(); ++i) values[plan.spec.parameters[i].key] = p.values[i];
+    points.push_back({{"id", p.id}, {"values", values}});
+  }
+  j["points"] = points;
+  writeFileAtomic(manifest, j.dump(2) + "\n");
+}
+
+SweepDirLock::SweepDirLock(const fs::path& out_dir, const std::string& suffix) {
+  const fs::path path = out_dir / (".lock" + suffix);
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(path.string() + ": cannot open the lock file");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error("another herdsim sweep is working in " + out_dir.string() + " (" + path.string() +
+                             " is locked)");
+  }
+}
+
+SweepDirLock::~SweepDirLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::vector<std::size_t> pendingRuns(const SweepPlan& plan, const fs::path& out_dir,
+                                     const std::vector<std::size_t>& selected, bool retry_failed) {
+  std::vector<std::size_t> todo;
+  for (const std::size_t index : selected) {
+    const SweepRun& run = plan.runs.at(index);
+    std::error_code ec;
+    SweepRunRecord record;
+    const RunState state = runState(out_dir, plan, run, &record);
+    fs::remove_all(partialRunDir(out_dir, plan, run), ec);
+    if (state == RunState::Done) {
+      if (!retry_failed || record.status == "ok") continue;
+      fs::remove_all(runDir(out_dir, plan, run), ec);
+    } else {
+      // A final directory without a readable run.json is not a finished run.
+      fs::remove_all(runDir(out_dir, plan, run), ec);
+    }
+    todo.push_back(index);
+  }
+  return todo;
+}
+
+std::vector<std::size_t> shardRuns(const SweepPlan& plan, std::size_t shard, std::size_t shards) {
+  std::vector<std::size_t> out;
+  for (const SweepRun& run : plan.runs) {
+    if (run.index % shards == shard) out.push_back(run.index);
+  }
+  return out;
+}
+
+}  // namespace sim

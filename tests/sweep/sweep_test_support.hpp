@@ -1,0 +1,121 @@
+#pragma once
+// Helpers of the sweep tests: temporary directories, CSV reading, comparing tables without
+// their machine-dependent columns.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace sweep_test {
+
+namespace fs = std::filesystem;
+
+/// A fresh directory named after the running test.
+inline fs::path tempDir(const std::string& prefix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() /
+                       ("herdsim-" + prefix + "-" + std::string(info->test_suite_name()) + "-" + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+inline std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void writeText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+/// A parsed CSV file: header and rows of cells (RFC 4180 quotes).
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  std::size_t column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return i;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+  const std::string& at(std::size_t row, const std::string& name) const { return rows.at(row).at(column(name)); }
+};
+
+inline Csv readCsv(const fs::path& path) {
+  Csv csv;
+  std::istringstream in(slurp(path));
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted) {
+        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+          cell += '"';
+          ++i;
+        } else if (c == '"') {
+          quoted = false;
+        } else {
+          cell += c;
+        }
+      } else if (c == '"') {
+        quoted = true;
+      } else if (c == ',') {
+        cells.push_back(cell);
+        cell.clear();
+      } else {
+        cell += c;
+      }
+    }
+    cells.push_back(cell);
+    if (first) csv.header = cells;
+    else csv.rows.push_back(cells);
+    first = false;
+  }
+  return csv;
+}
+
+/// The table without the columns that depend on the machine or on timing.
+inline std::vector<std::vector<std::string>> withoutTiming(const Csv& csv) {
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < csv.header.size(); ++i) {
+    const std::string& h = csv.header[i];
+    if (h != "wall_s" && h != "label_us" && h != "host" && h != "mean_wall_s" && h != "mean_label_us") keep.push_back(i);
+  }
+  std::vector<std::vector<std::string>> out;
+  std::vector<std::string> header;
+  for (const std::size_t i : keep) header.push_back(csv.header[i]);
+  out.push_back(header);
+  for (const auto& row : csv.rows) {
+    std::vector<std::string> r;
+    for (const std::size_t i : keep) r.push_back(i < row.size() ? row[i] : "<missing>");
+    out.push_back(r);
+  }
+  return out;
+}
+
+/// Every directory under DIR/runs/<point>/, as "<point>/<name>".
+inline std::vector<std::string> runDirectories(const fs::path& out_dir) {
+  std::vector<std::string> out;
+  if (!fs::exists(out_dir / "runs")) return out;
+  for (const auto& point : fs::directory_iterator(out_dir / "runs")) {
+    for (const auto& run : fs::directory_iterator(point.path())) {
+      out.push_back(point.path().filename().string() + "/" + run.path().filename().string());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace sweep_test
