@@ -6,6 +6,8 @@ target_sources(herdsim PRIVATE cmd_run.cpp cmd_validate.cpp cmd_schema.cpp)
 target_sources(herdsim PRIVATE cmd_experiment.cpp standalone_experiment.cpp compare_runs.cpp figures.cpp
                                experiment_report.cpp)
 target_sources(herdsim PRIVATE cmd_sweep.cpp)
+target_sources(herdsim PRIVATE cmd_render.cpp frame_output.cpp)
+target_link_libraries(herdsim PRIVATE render)
 target_link_libraries(herdsim PRIVATE flockid behaviors sim CLI11::CLI11
                                       herdsim_warnings herdsim_sanitize)
 target_compile_definitions(herdsim PRIVATE HERDSIM_VERSION="${PROJECT_VERSION}"

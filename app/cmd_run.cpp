@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "frame_output.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/world.hpp"
@@ -74,6 +75,7 @@ void registerRun(CLI::App& app, int& exit_code) {
     std::string seed;
     std::vector<std::string> sets;
     bool quiet = false;
+    FrameArgs frames;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("SCENARIO", args->file, "Scenario YAML file")->required();
@@ -81,6 +83,7 @@ void registerRun(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", args->seed, "Seed of every random draw (same as --set run.seed=S)");
   cmd->add_option("--set", args->sets, "Override a key: --set sheep.count=200 (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
+  addFrameOptions(*cmd, args->frames, true);
   cmd->callback([args, &exit_code] {
     std::vector<std::string> overrides = args->sets;
     if (!args->seed.empty()) overrides.push_back("run.seed=" + args->seed);
@@ -111,6 +114,7 @@ void registerRun(CLI::App& app, int& exit_code) {
 
     StopSignals signals;
     sim::Runner runner(*world, options);
+    if (auto frames = makeFrameObserver(scenario, args->frames, args->quiet)) runner.addObserver(std::move(frames));
     const sim::RunResult result = runner.run();
     if (!args->quiet) {
       std::fprintf(stderr, "herdsim: %s after %.2f s simulated (%lld ticks, %.2f s wall); outputs in %s\n",

@@ -5,6 +5,7 @@ namespace herdsim::app {
 // One line per subcommand, in the order `herdsim --help` lists them.
 void registerCommands(CLI::App& app, int& exit_code) {
   registerRun(app, exit_code);
+  registerRender(app, exit_code);
   registerValidate(app, exit_code);
   registerSchema(app, exit_code);
   registerLabel(app, exit_code);

@@ -13,6 +13,9 @@ void registerLabel(CLI::App& app, int& exit_code);
 /// `herdsim run`: a headless run of a scenario (metrics.csv, summary.json, trajectory.bin).
 void registerRun(CLI::App& app, int& exit_code);
 
+/// `herdsim render`: re-render a recorded run's frames from its trajectory.
+void registerRender(CLI::App& app, int& exit_code);
+
 /// `herdsim validate`: every check of a scenario file, without running it.
 void registerValidate(CLI::App& app, int& exit_code);
 

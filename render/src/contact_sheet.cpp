@@ -48,7 +48,7 @@ void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, co
   std::vector<Image> frames;
   for (std::int64_t index : evenlySpaced(static_cast<std::int64_t>(frame_files.size()), options.columns * options.rows))
     frames.push_back(readPng(frame_files[static_cast<std::size_t>(index)]));
-  writePng(out, contactSheet(frames, options), PngOptions{6, true});
+  writePng(out, contactSheet(frames, options), PngOptions{3, false});
 }
 
 }  // namespace render

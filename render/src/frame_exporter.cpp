@@ -1,14 +1,18 @@
 #include "render/frame_exporter.hpp"
 
-#include <chrono>
+#include <time.h>
+
 #include <cstdio>
 #include <stdexcept>
 
 namespace render {
 
 namespace {
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+// CPU time of the calling thread: what a stage costs, independent of how busy the machine is.
+double threadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 }  // namespace
 
@@ -58,10 +62,10 @@ void FrameExporter::add(const sim::Snapshot& snapshot) {
       spare_.pop_back();
     }
   }
-  const auto start = std::chrono::steady_clock::now();
+  const double start = threadSeconds();
   if (trails_) trails_->record(snapshot);
   renderer_.render(snapshot, job.image, trails_.get());
-  render_seconds_ += secondsSince(start);
+  render_seconds_ += threadSeconds() - start;
   {
     std::unique_lock lock(mutex_);
     // Back-pressure: wait for room rather than drop the frame.
@@ -85,7 +89,7 @@ void FrameExporter::encodeLoop() {
       queue_.pop_front();
     }
     changed_.notify_all();
-    const auto start = std::chrono::steady_clock::now();
+    const double start = threadSeconds();
     try {
       if (options_.write_frames) {
         encodePng(job.image, options_.png, bytes);
@@ -100,7 +104,7 @@ void FrameExporter::encodeLoop() {
       return;
     }
     std::lock_guard lock(mutex_);
-    encode_seconds_ += secondsSince(start);
+    encode_seconds_ += threadSeconds() - start;
     spare_.push_back(std::move(job.image));
   }
 }
@@ -125,7 +129,9 @@ void FrameExporter::close() {
   if (options_.write_frames && options_.overview && next_index_ > 0) {
     std::vector<std::filesystem::path> files;
     for (std::int64_t i = 0; i < next_index_; ++i) files.push_back(framePath(i));
+    const double start = threadSeconds();
     writeContactSheet(files, overviewPath(), options_.overview_layout);
+    overview_seconds_ = threadSeconds() - start;
   }
 }
 

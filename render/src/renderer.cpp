@@ -389,9 +389,6 @@ struct Renderer::Impl {
   void addGround(const sim::Snapshot& s, double px) {
     if (s.goal.circle) batch.disc(s.goal.centre, s.goal.radius, colour(kGoal, kGoalAlpha));
     else batch.box(s.goal.centre, s.goal.half_size, 0, colour(kGoal, kGoalAlpha));
-    if (options.vision)
-      for (const auto& sh : s.shepherds)
-        if (sh.vision_radius > 0) batch.disc(sh.position, sh.vision_radius, colour(kShepherd, 0.05f));
     if (s.map && s.map->width > 0 && s.map->height > 0 &&
         s.map->grey.size() == static_cast<std::size_t>(s.map->width) * s.map->height) {
       uploadMap(s.map);
@@ -462,7 +459,7 @@ struct Renderer::Impl {
     }
     if (options.vision)
       for (const auto& sh : s.shepherds)
-        if (sh.vision_radius > 0) batch.ring(sh.position, sh.vision_radius, 0.5 * unit * px, colour(kShepherd, 0.35f));
+        if (sh.vision_radius > 0) batch.ring(sh.position, sh.vision_radius, 0.6 * unit * px, colour(kShepherd, 0.45f));
     if (options.flocks)
       for (const auto& f : s.flocks)
         if (f.circle_radius > 0) batch.ring(f.circle_centre, f.circle_radius, 0.75 * unit * px, colour(flockColour(f.id), 0.85f));

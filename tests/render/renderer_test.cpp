@@ -122,9 +122,11 @@ TEST_F(RendererTest, PixelsShowWhatTheSnapshotHolds) {
   EXPECT_TRUE(near(pixelAt(img, cam, {20, -1.0 * px}), kObstacle, 1));
   EXPECT_TRUE(near(pixelAt(img, cam, {-1.0 * px, 20}), kObstacle, 1));
 
-  // Inside the vision radius the floor is tinted red; the steering point's centre is red.
-  const Rgb vision = pixelAt(img, cam, {30, 30});
-  EXPECT_GT(vision.r, vision.g);
+  // The vision radius is a faint red circle: reddish on it, the floor inside it.
+  const Rgb vision = pixelAt(img, cam, {s.shepherds[0].position.x - s.shepherds[0].vision_radius, 28});
+  EXPECT_GT(vision.r, vision.g + 25);
+  EXPECT_TRUE(near(pixelAt(img, cam, {28.5, 28}), kBackground, 0));
+  // The steering point's centre is red.
   EXPECT_TRUE(near(pixelAt(img, cam, s.markers[0].position), kShepherd, 1));
   // Flock centres are crosses in the darkened flock colour.
   const Rgb c0 = flockColour(0);

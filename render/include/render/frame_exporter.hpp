@@ -68,10 +68,13 @@ class FrameExporter {
   const std::string& glInfo() const { return renderer_.glInfo(); }
   /// The renderer (for its camera, options).
   const Renderer& renderer() const { return renderer_; }
-  /// Seconds spent so far rendering on the caller's thread, and encoding+writing on the
-  /// encoder thread (the latter complete after close()).
+  /// CPU seconds spent so far rendering on the caller's thread.
   double renderSeconds() const { return render_seconds_; }
+  /// CPU seconds spent so far encoding and writing on the encoder thread (all of it once
+  /// close() returned).
   double encodeSeconds() const;
+  /// CPU seconds close() spent on the overview.
+  double overviewSeconds() const { return overview_seconds_; }
 
  private:
   struct Job {
@@ -86,6 +89,7 @@ class FrameExporter {
   std::unique_ptr<VideoWriter> video_;
   std::int64_t next_index_ = 0;
   double render_seconds_ = 0;
+  double overview_seconds_ = 0;
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;

@@ -6,7 +6,7 @@
 // draw call per layer; the fragment shader cuts the shape from its signed distance and
 // anti-aliases the edge over one pixel, so 10,000 robots cost a few milliseconds.
 //
-// Layers, bottom to top: outside colour, arena floor, goal fill, vision discs, bitmap map,
+// Layers, bottom to top: outside colour, arena floor, goal fill, bitmap map,
 // obstacles, walls, goal outline, trails, links, vision circles, flock circles, sheep,
 // shepherd-to-marker lines, markers, shepherds, flock centres; then the status bar (text
 // line and scale bar) above the world.
@@ -33,7 +33,8 @@ struct RenderOptions {
   std::optional<ViewRect> view;    ///< world rectangle to show; default: arenaView(arena)
   bool status_line = true;         ///< text line: time, tick, flocks, sheep in goal
   bool scale_bar = true;           ///< scale bar in the status bar
-  bool vision = true;              ///< shepherds' vision radius as a faint circle
+  bool vision = true;              ///< shepherds' vision radius as a faint circle (outline only:
+                                   ///< a filled disc costs ~1 ms per large circle on llvmpipe)
   bool flocks = true;              ///< identified flocks' centres and enclosing circles
   bool markers = true;             ///< steering points and line-up targets
   bool links = true;               ///< links between sheep (when the snapshot has any)
