@@ -130,7 +130,7 @@ const SweepKey* findKey(std::span<const SweepKey> schema, std::string_view path,
               (example.empty() ? std::string() : " (e.g. " + example + ")");
         return nullptr;
       }
-      if (key.type.starts_with("list")) {
+      if (key.type.starts_with("list") && !key.type.starts_with("list of [")) {
         why = "'" + std::string(path) + "' is a list; vary one element's field instead (e.g. " +
               std::string(path) + "[0]." + "<field>)";
         return nullptr;
@@ -193,6 +193,9 @@ std::string checkValue(const SweepKey& key, const YAML::Node& value) {
       ok = scalarNumber(value[i], x);
     }
     if (!ok) return "expected " + type + ", got '" + flowText(value) + "'";
+  } else if (type.starts_with("list of [")) {
+    // A whole list of plain values, e.g. sheep.placement.positions: [[4, 4], [5, 5]].
+    if (!value.IsSequence()) return "expected a list of " + type.substr(8) + ", got '" + flowText(value) + "'";
   } else if (type.find(" | ") != std::string::npos || !type.empty()) {
     // Enum: "a | b | c".
     std::vector<std::string> names;

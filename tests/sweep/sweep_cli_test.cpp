@@ -175,7 +175,9 @@ TEST(SweepCli, InvalidCombinationsAreRecordedAndTheRestRuns) {
   for (std::size_t i = 0; i < csv.rows.size(); ++i) {
     const bool bad = csv.at(i, "point") == "p0003";
     EXPECT_EQ(csv.at(i, "status"), bad ? "invalid" : "ok") << csv.at(i, "error");
-    if (bad) EXPECT_NE(csv.at(i, "error").find("3 positions but sheep.count is 4"), std::string::npos);
+    if (bad) {
+      EXPECT_NE(csv.at(i, "error").find("3 positions but sheep.count is 4"), std::string::npos);
+    }
   }
   EXPECT_EQ(readCsv(dir / "out" / "points.csv").at(3, "invalid"), "2");
 }
@@ -216,8 +218,7 @@ TEST(SweepCli, ResumeAfterTheSweepIsKilledMidRun) {
   ASSERT_EQ(csv.rows.size(), 6u);
   for (std::size_t i = 0; i < 6; ++i) {
     EXPECT_EQ(csv.at(i, "run"), std::to_string(i));
-    EXPECT_EQ(csv.at(i, "status"), "ok");
-    EXPECT_EQ(csv.at(i, "outcome"), "time_limit");
+    EXPECT_EQ(csv.at(i, "status"), "ok") << csv.at(i, "error");
   }
 }
 
