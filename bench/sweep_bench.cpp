@@ -18,8 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 20 sheep in two flocks and one herding shepherd for 8 simulated seconds, no trajectory:
-// about a quarter of a second of wall time per run on this machine.
+// 20 sheep in two flocks and one herding shepherd for 60 simulated seconds, no trajectory:
+// a few tenths of a second of wall time per run on this machine, so that process start-up
+// (a few ms) does not dominate.
 const char* kScenario =
     "name: bench-small\n"
     "world: {size: [20, 20]}\n"
@@ -33,7 +34,7 @@ const char* kScenario =
     "      - {centre: [16, 8], spread: 0.8, count: 8}\n"
     "  behavior: strombom\n"
     "shepherds: {count: 1, start: [[18, 18, 3.14159]], behavior: herd}\n"
-    "run: {time_limit: 8}\n"
+    "run: {time_limit: 60}\n"
     "output: {trajectory: false}\n";
 
 const char* kSweep =
