@@ -4,10 +4,6 @@
 // summary.json says "interrupted" (exit status 128 + signal). A second signal while the
 // outputs are being finished is acknowledged and otherwise ignored; a third exits at once
 // (the outputs still hold only whole rows and records, and summary.json is never truncated).
-#include <unistd.h>
-
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -18,54 +14,10 @@
 #include "frame_output.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario_loader.hpp"
+#include "sim/stop_signals.hpp"
 #include "sim/world.hpp"
 
 namespace herdsim::app {
-namespace {
-
-std::atomic<int> g_stop{0};
-std::atomic<int> g_signals{0};
-
-// Internal linkage: other commands install handlers of their own.
-void onRunStopSignal(int signal) {
-  const int count = ++g_signals;
-  if (count == 1) {
-    g_stop.store(signal);
-    return;
-  }
-  if (count == 2) {
-    static const char msg[] = "\nherdsim: stopping at the end of this tick; signal again to abort\n";
-    (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
-    return;
-  }
-  ::_exit(128 + signal);
-}
-
-// Installs the stop handler for SIGINT and SIGTERM; restores the previous ones on destruction.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop.store(0);
-    g_signals.store(0);
-    struct sigaction action {};
-    action.sa_handler = onRunStopSignal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
-
-}  // namespace
 
 void registerRun(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "Run a scenario headless and write metrics, summary and trajectory");
@@ -110,9 +62,9 @@ void registerRun(CLI::App& app, int& exit_code) {
                           : std::filesystem::path("runs") / (scenario.name + "-" + std::to_string(scenario.run.seed));
     options.version = HERDSIM_VERSION;
     options.progress = sim::progressModeFor(args->quiet, stderr);
-    options.stop = &g_stop;
 
-    StopSignals signals;
+    sim::StopSignals signals;
+    options.stop = &signals.flag();
     sim::Runner runner(*world, options);
     if (auto frames = makeFrameObserver(scenario, args->frames, args->quiet)) runner.addObserver(std::move(frames));
     const sim::RunResult result = runner.run();
