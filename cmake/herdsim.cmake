@@ -34,8 +34,11 @@ function(herdsim_add_test name)
   target_compile_definitions(${name} PRIVATE
     HERDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HERDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # Under the sanitizers, Mesa's process-lifetime allocations are not ours to report.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "HERDSIM_BIN=$<TARGET_FILE:herdsim>")
+                       PROPERTIES ENVIRONMENT "HERDSIM_BIN=$<TARGET_FILE:herdsim>"
+                                  ENVIRONMENT_MODIFICATION
+                                  "LSAN_OPTIONS=set:suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
 endfunction()
 
 # herdsim_add_bench(NAME SOURCES... [DEPS ...]): one Google Benchmark executable.
