@@ -1,4 +1,4 @@
-# The quick default: 20 sheep in two small flocks, one herding shepherd, 30 s in a 20 x 20 m
+# The quick default: 20 sheep in two small flocks, one herding shepherd, at most 60 s in a 20 x 20 m
 # field. Runs in a few seconds: ./build/app/herdsim run scenarios/default.yaml
 # Every key and its default: scenarios/README.md.
 world:
@@ -24,5 +24,5 @@ flockid:
   method: grid
   comm_range: 1.0
 run:
-  time_limit: 30
+  time_limit: 60
   seed: 1
