@@ -1,6 +1,6 @@
 # The herdsim command-line program: one file per subcommand (cmd_<name>.cpp).
 find_package(CLI11 CONFIG REQUIRED)
-add_executable(herdsim main.cpp commands.cpp)
+add_executable(herdsim main.cpp commands.cpp scenario_input.cpp)
 target_sources(herdsim PRIVATE cmd_label.cpp csv_points.cpp)
 target_sources(herdsim PRIVATE cmd_run.cpp cmd_validate.cpp cmd_schema.cpp)
 target_sources(herdsim PRIVATE cmd_experiment.cpp standalone_experiment.cpp compare_runs.cpp figures.cpp

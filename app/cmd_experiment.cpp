@@ -11,6 +11,7 @@
 #include "compare_runs.hpp"
 #include "experiment_report.hpp"
 #include "figures.hpp"
+#include "scenario_input.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/stop_signals.hpp"
@@ -118,18 +119,6 @@ std::string bundledScenario(const std::string& name) {
   return std::filesystem::exists(source) ? source.string() : local.string();
 }
 
-// Loads a scenario, printing every error; nullopt when it is invalid.
-std::optional<sim::Scenario> loadOrReport(const std::string& file, const std::vector<std::string>& sets) {
-  try {
-    return sim::loadScenario(file, sets);
-  } catch (const sim::ScenarioError& e) {
-    for (const sim::ScenarioIssue& issue : e.issues()) std::fprintf(stderr, "%s\n", issue.str().c_str());
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "herdsim: %s\n", e.what());
-  }
-  return std::nullopt;
-}
-
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -178,11 +167,12 @@ void registerExperiment(CLI::App& app, int& exit_code) {
     const StandaloneOptions o = standaloneOptions(paper->standalone);
     const std::filesystem::path out = paper->out;
     const std::string scenario_file = paper->scenario.empty() ? bundledScenario("paper-40x40.yaml") : paper->scenario;
-    const auto scenario = loadOrReport(scenario_file, {});
-    if (!scenario) {
+    const auto loaded = loadScenarioOrReport(scenario_file, {});
+    if (!loaded) {
       exit_code = 1;
       return;
     }
+    const sim::Scenario& scenario = loaded->scenario;
     ReportInput report;
     report.version = HERDSIM_VERSION;
     report.standalone_options = o;
@@ -194,7 +184,7 @@ void registerExperiment(CLI::App& app, int& exit_code) {
     c.version = HERDSIM_VERSION;
     c.quiet = paper->quiet;
     c.stop = &signals.flag();
-    report.compare = compareRuns(*scenario, c);
+    report.compare = compareRuns(scenario, c);
     report.compare_scenario = scenario_file;
     report.commands.push_back("herdsim experiment paper --sets " + std::to_string(o.sets) + " --seed " +
                               std::to_string(o.seed) + " --runs " + std::to_string(paper->runs) + " --scenario " +
@@ -228,20 +218,21 @@ void registerExperiment(CLI::App& app, int& exit_code) {
   cmp->callback([compare, &exit_code] {
     std::vector<std::string> sets = compare->sets;
     if (!compare->seed.empty()) sets.push_back("run.seed=" + compare->seed);
-    const auto scenario = loadOrReport(compare->file, sets);
-    if (!scenario) {
+    const auto loaded = loadScenarioOrReport(compare->file, sets);
+    if (!loaded) {
       exit_code = 1;
       return;
     }
+    const sim::Scenario& scenario = loaded->scenario;
     sim::StopSignals signals;
     CompareOptions c;
     c.runs = compare->runs;
-    c.out_dir = compare->out.empty() ? std::filesystem::path("runs") / ("compare-" + scenario->name)
+    c.out_dir = compare->out.empty() ? std::filesystem::path("runs") / ("compare-" + scenario.name)
                                      : std::filesystem::path(compare->out);
     c.version = HERDSIM_VERSION;
     c.quiet = compare->quiet;
     c.stop = &signals.flag();
-    const std::vector<RunComparison> runs = compareRuns(*scenario, c);
+    const std::vector<RunComparison> runs = compareRuns(scenario, c);
     std::printf("%s", compareTable(runs, false).c_str());
     std::printf("compare.csv: %s\n", (c.out_dir / "compare.csv").string().c_str());
     std::int64_t mismatches = 0;

@@ -12,6 +12,7 @@
 
 #include "commands.hpp"
 #include "frame_output.hpp"
+#include "scenario_input.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/stop_signals.hpp"
@@ -40,21 +41,13 @@ void registerRun(CLI::App& app, int& exit_code) {
     std::vector<std::string> overrides = args->sets;
     if (!args->seed.empty()) overrides.push_back("run.seed=" + args->seed);
 
-    sim::Scenario scenario;
-    sim::ScenarioLocator locator;
-    std::unique_ptr<sim::World> world;
-    try {
-      scenario = sim::loadScenario(args->file, overrides, &locator);
-      world = std::make_unique<sim::World>(scenario);
-    } catch (const sim::ScenarioError& e) {
-      for (const sim::ScenarioIssue& issue : e.issues()) std::fprintf(stderr, "%s\n", issue.str().c_str());
-      exit_code = 1;
-      return;
-    } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "%s\n", locator.locateMessage(e.what()).str().c_str());
+    auto loaded = loadScenarioOrReport(args->file, overrides);
+    if (!loaded) {
       exit_code = 1;
       return;
     }
+    const sim::Scenario& scenario = loaded->scenario;
+    sim::World& world = *loaded->world;
 
     sim::RunOptions options;
     options.out_dir = !args->out.empty()
@@ -65,7 +58,7 @@ void registerRun(CLI::App& app, int& exit_code) {
 
     sim::StopSignals signals;
     options.stop = &signals.flag();
-    sim::Runner runner(*world, options);
+    sim::Runner runner(world, options);
     if (auto frames = makeFrameObserver(scenario, args->frames, args->quiet)) runner.addObserver(std::move(frames));
     const sim::RunResult result = runner.run();
     if (!args->quiet) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "scenario_input.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/world.hpp"
 
@@ -21,19 +22,9 @@ void registerValidate(CLI::App& app, int& exit_code) {
   cmd->add_option("FILE", args->file, "Scenario YAML file")->required();
   cmd->add_option("--set", args->sets, "Override a key: --set sheep.count=200 (repeatable)")->allow_extra_args(false);
   cmd->callback([args, &exit_code] {
-    sim::Scenario scenario;
-    sim::ScenarioLocator locator;
-    try {
-      scenario = sim::loadScenario(args->file, args->sets, &locator);
-      // Placement (robots inside obstacles, more sheep than fit) and the map image are
-      // checked by building the world; nothing is stepped.
-      sim::World world(scenario);
-    } catch (const sim::ScenarioError& e) {
-      for (const sim::ScenarioIssue& issue : e.issues()) std::fprintf(stderr, "%s\n", issue.str().c_str());
-      exit_code = 1;
-      return;
-    } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "%s\n", locator.locateMessage(e.what()).str().c_str());
+    // Placement (robots inside obstacles, more sheep than fit) and the map image are
+    // checked by building the world; nothing is stepped.
+    if (!loadScenarioOrReport(args->file, args->sets)) {
       exit_code = 1;
       return;
     }

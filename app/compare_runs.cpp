@@ -87,13 +87,19 @@ std::vector<std::int32_t> mergeViews(const std::vector<std::vector<std::int32_t>
   return out;
 }
 
-void accumulate(SideAccuracy& acc, const flockid::PartitionMetrics& m) {
-  acc.flock_identification += m.flock_accuracy;
-  acc.strict_flock_identification += m.strict_flock_accuracy;
-  acc.member_accuracy += m.member_accuracy;
-  acc.correct_flocks += m.correct_flocks;
-  acc.actual_flocks += m.actual_flocks;
-  acc.adjusted_rand += m.adjusted_rand;
+void add(SideAccuracy& to, const SideAccuracy& a) {
+  to.flock_identification += a.flock_identification;
+  to.strict_flock_identification += a.strict_flock_identification;
+  to.member_accuracy += a.member_accuracy;
+  to.correct_flocks += a.correct_flocks;
+  to.actual_flocks += a.actual_flocks;
+  to.adjusted_rand += a.adjusted_rand;
+}
+
+// One labelling tick's scores, in the units SideAccuracy averages.
+SideAccuracy sideOf(const flockid::PartitionMetrics& m) {
+  return {m.flock_accuracy, m.strict_flock_accuracy, m.member_accuracy,
+          static_cast<double>(m.correct_flocks), static_cast<double>(m.actual_flocks), m.adjusted_rand};
 }
 
 void divide(SideAccuracy& acc, double n) {
@@ -176,8 +182,8 @@ std::vector<RunComparison> compareRuns(const sim::Scenario& base, const CompareO
         recorded[v] = view.flock_of;
         replayed[v] = identifiers[v].labels().flock_of;
       }
-      accumulate(cmp.integrated, flockid::comparePartitions(rec.truth, mergeViews(recorded, rec.views, sheep)));
-      accumulate(cmp.standalone, flockid::comparePartitions(rec.truth, mergeViews(replayed, rec.views, sheep)));
+      add(cmp.integrated, sideOf(flockid::comparePartitions(rec.truth, mergeViews(recorded, rec.views, sheep))));
+      add(cmp.standalone, sideOf(flockid::comparePartitions(rec.truth, mergeViews(replayed, rec.views, sheep))));
     }
     divide(cmp.integrated, static_cast<double>(ticks.size()));
     divide(cmp.standalone, static_cast<double>(ticks.size()));
@@ -209,14 +215,6 @@ RunComparison meanOf(const std::vector<RunComparison>& runs) {
   RunComparison m;
   const double n = static_cast<double>(runs.size());
   if (runs.empty()) return m;
-  auto addSide = [](SideAccuracy& to, const SideAccuracy& a) {
-    to.flock_identification += a.flock_identification;
-    to.strict_flock_identification += a.strict_flock_identification;
-    to.member_accuracy += a.member_accuracy;
-    to.correct_flocks += a.correct_flocks;
-    to.actual_flocks += a.actual_flocks;
-    to.adjusted_rand += a.adjusted_rand;
-  };
   auto addTime = [](TimingStats& to, const TimingStats& t) {
     to.calls += t.calls;
     to.total_us += t.total_us;
@@ -232,8 +230,8 @@ RunComparison meanOf(const std::vector<RunComparison>& runs) {
     m.wall_seconds += r.wall_seconds;
     m.labelling_ticks += r.labelling_ticks;
     m.mismatches += r.mismatches;
-    addSide(m.integrated, r.integrated);
-    addSide(m.standalone, r.standalone);
+    add(m.integrated, r.integrated);
+    add(m.standalone, r.standalone);
     addTime(m.integrated_time, r.integrated_time);
     addTime(m.standalone_time, r.standalone_time);
   }

@@ -152,4 +152,14 @@ TEST(Compare, ReplayEqualsIntegratedTickForTick) {
   EXPECT_NE(r.out.find("Flock identification"), std::string::npos);
 }
 
+TEST(Compare, BadScenarioIsReportedAtItsKeyAndNothingRuns) {
+  const fs::path dir = freshDir("herdsim-exp", "compare-bad");
+  const std::string scenario = std::string(HERDSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+  const auto r = runHerdsim({"compare", scenario, "--set", "sheep.count=5000", "--out", (dir / "out").string()}, dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("default.yaml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sheep."), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "compare.csv"));
+}
+
 }  // namespace
