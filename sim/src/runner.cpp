@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <chrono>
 #include <cstring>
@@ -46,7 +48,7 @@ class MetricsWriter final : public TickObserver {
     every_ = world.scenario().output.metrics_every;
     fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd_ < 0) throw std::runtime_error(path_.string() + ": cannot open for writing: " + std::strerror(errno));
-    write(metricsHeader() + "\n");
+    write(metricsHeader(world.shepherdCount()) + "\n");
   }
 
   void tick(const World& world, const TickReport& report) override {
@@ -56,12 +58,21 @@ class MetricsWriter final : public TickObserver {
     const Identification& ident = report.identification != nullptr ? *report.identification : world.identification();
     const std::vector<std::int32_t> detected = identifiedFlocks(ident, sheep);
     const flockid::PartitionMetrics m = flockid::comparePartitions(actual.flock_of, detected);
-    char row[512];
-    std::snprintf(row, sizeof row, "%lld,%.6f,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%.3f,%.3f\n",
+    const Cohesion cohesion = herdCohesion(world.poses().first(static_cast<std::size_t>(sheep)));
+    char cells[512];
+    std::snprintf(cells, sizeof cells, "%lld,%.6f,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%.4f,%.4f,%.3f,%.3f",
                   static_cast<long long>(world.tick()), world.time(), world.sheepInGoal(),
                   static_cast<int>(actual.flocks.size()), m.detected_flocks, m.flock_accuracy, m.member_accuracy,
-                  m.strict_flock_accuracy, m.strict_member_accuracy, m.adjusted_rand,
+                  m.strict_flock_accuracy, m.strict_member_accuracy, m.adjusted_rand, cohesion.max, cohesion.mean,
                   report.identified ? report.phases.identify_us : 0.0, report.phases.total_us);
+    std::string row = cells;
+    const auto modes = world.shepherdModes();
+    const auto paths = world.shepherdPathLengths();
+    for (std::size_t h = 0; h < modes.size(); ++h) {
+      std::snprintf(cells, sizeof cells, ",%s,%.3f", std::string(behaviors::modeName(modes[h])).c_str(), paths[h]);
+      row += cells;
+    }
+    row += '\n';
     write(row);
     ++rows_;
   }
@@ -161,9 +172,34 @@ std::vector<std::int32_t> identifiedFlocks(const Identification& identification,
   return out;
 }
 
-std::string metricsHeader() {
-  return "tick,time_s,sheep_in_goal,actual_flocks,identified_flocks,flock_accuracy,member_accuracy,"
-         "strict_flock_accuracy,strict_member_accuracy,adjusted_rand,label_us,tick_us";
+Cohesion herdCohesion(std::span<const behaviors::Pose> sheep) {
+  Cohesion c;
+  if (sheep.empty()) return c;
+  double cx = 0.0, cy = 0.0;
+  for (const behaviors::Pose& p : sheep) {
+    cx += p.x;
+    cy += p.y;
+  }
+  cx /= static_cast<double>(sheep.size());
+  cy /= static_cast<double>(sheep.size());
+  for (const behaviors::Pose& p : sheep) {
+    const double d = std::hypot(p.x - cx, p.y - cy);
+    c.max = std::max(c.max, d);
+    c.mean += d;
+  }
+  c.mean /= static_cast<double>(sheep.size());
+  return c;
+}
+
+std::string metricsHeader(int shepherds) {
+  std::string header =
+      "tick,time_s,sheep_in_goal,actual_flocks,identified_flocks,flock_accuracy,member_accuracy,"
+      "strict_flock_accuracy,strict_member_accuracy,adjusted_rand,cohesion_max_m,cohesion_mean_m,label_us,tick_us";
+  for (int h = 0; h < shepherds; ++h) {
+    const std::string s = "shepherd" + std::to_string(h);
+    header += "," + s + "_mode," + s + "_path_m";
+  }
+  return header;
 }
 
 Runner::Runner(World& world, RunOptions options) : world_(world), options_(std::move(options)) {
@@ -252,7 +288,15 @@ void Runner::writeSummary(const RunResult& r, bool running) const {
   j["time_limit_s"] = s.run.time_limit;
   j["sheep"] = world_.sheepCount();
   j["shepherds"] = world_.shepherdCount();
+  j["success"] = !running && r.outcome == RunOutcome::Success;
   j["sheep_in_goal"] = world_.sheepInGoal();
+  {
+    const auto paths = world_.shepherdPathLengths();
+    double total = 0.0;
+    for (double p : paths) total += p;
+    j["shepherd_path_length_m"] = total;
+    j["shepherd_path_lengths_m"] = std::vector<double>(paths.begin(), paths.end());
+  }
   j["wall_time_s"] = r.wall_seconds;
   j["real_time_factor"] = r.wall_seconds > 0 ? r.sim_time / r.wall_seconds : 0.0;
   j["ticks_per_second"] = r.wall_seconds > 0 ? static_cast<double>(r.ticks) / r.wall_seconds : 0.0;

@@ -83,6 +83,11 @@ World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
   w.sheep_states.assign(static_cast<std::size_t>(w.sheep_count), {});
   w.modes.assign(static_cast<std::size_t>(w.shepherd_count), behaviors::ShepherdMode::Idle);
   w.team = behaviors::ShepherdTeam(w.shepherd_count);
+  w.shepherd_path.assign(static_cast<std::size_t>(w.shepherd_count), 0.0);
+  for (int h = 0; h < w.shepherd_count; ++h) {
+    const b2Vec2 p = w.robots[static_cast<std::size_t>(w.sheep_count + h)].body->GetPosition();
+    w.shepherd_last.push_back({p.x, p.y});
+  }
 
   const GoalConfig& g = s.goal;
   w.goal.circle = g.shape == GoalShape::Circle;
@@ -143,6 +148,12 @@ void World::Impl::physics() {
       robot.body->SetAngularVelocity(static_cast<float>(motion.omega));
     }
     world->Step(static_cast<float>(physics_dt), velocity_iterations, position_iterations);
+    for (std::size_t h = 0; h < shepherd_path.size(); ++h) {
+      const b2Vec2 p = robots[static_cast<std::size_t>(sheep_count) + h].body->GetPosition();
+      const flockid::Vec2 now{p.x, p.y};
+      shepherd_path[h] += std::hypot(now.x - shepherd_last[h].x, now.y - shepherd_last[h].y);
+      shepherd_last[h] = now;
+    }
   }
 }
 
@@ -182,6 +193,7 @@ bool World::done() const { return impl_->outcome != Outcome::Running; }
 Outcome World::outcome() const { return impl_->outcome; }
 const Identification& World::identification() const { return impl_->identification; }
 std::span<const behaviors::ShepherdMode> World::shepherdModes() const { return impl_->modes; }
+std::span<const double> World::shepherdPathLengths() const { return impl_->shepherd_path; }
 
 const flockid::PointLabels& World::actualFlocks() const {
   const Impl& w = *impl_;
@@ -229,6 +241,8 @@ void World::setPose(int robot, const behaviors::Pose& pose) {
   r.body->SetAngularVelocity(0.0f);
   r.body->SetAwake(true);
   r.wheels = r.targets = {};
+  // A scripted jump is not driving: the path length continues from the new pose.
+  if (robot >= w.sheep_count) w.shepherd_last.at(static_cast<std::size_t>(robot - w.sheep_count)) = pose.position();
   const Outcome before = w.outcome;
   w.updateState();
   w.outcome = before == Outcome::Running ? w.outcome : before;

@@ -72,6 +72,10 @@ struct World::Impl {
   Outcome outcome = Outcome::Running;
   std::vector<behaviors::Pose> poses;
   std::vector<flockid::Vec2> velocities;
+  // Per shepherd: m driven so far, summed over physics steps (a control-rate chord would
+  // cut the corners of every turn), and the position at the last step.
+  std::vector<double> shepherd_path;
+  std::vector<flockid::Vec2> shepherd_last;
 
   // Sense phase outputs, valid until the next tick.
   std::vector<flockid::Vec2> sheep_positions;

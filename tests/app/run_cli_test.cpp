@@ -49,9 +49,9 @@ nlohmann::json checkOutputs(const std::filesystem::path& out) {
   const std::string csv = slurp(out / "metrics.csv");
   EXPECT_TRUE(csv.empty() || csv.back() == '\n');
   const auto rows = lines(csv);
-  EXPECT_EQ(rows.at(0), sim::metricsHeader());
+  EXPECT_EQ(rows.at(0), sim::metricsHeader(resolved.shepherds.count));
   EXPECT_EQ(static_cast<std::int64_t>(rows.size()) - 1, ticks / every);
-  const std::size_t columns = split(sim::metricsHeader()).size();
+  const std::size_t columns = split(sim::metricsHeader(resolved.shepherds.count)).size();
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto cells = split(rows[i]);
     EXPECT_EQ(cells.size(), columns) << rows[i];

@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/scenario_loader.hpp"
@@ -94,7 +96,7 @@ TEST(Runner, RunsToTheTimeLimitAndWritesEveryOutput) {
   // metrics.csv: header plus one row every 2 ticks.
   const auto rows = lines(slurp(dir / "metrics.csv"));
   ASSERT_EQ(rows.size(), 1u + 15 / 2);
-  EXPECT_EQ(rows[0], sim::metricsHeader());
+  EXPECT_EQ(rows[0], sim::metricsHeader(world.shepherdCount()));
   EXPECT_TRUE(rows[1].starts_with("2,0.200000,")) << rows[1];
   EXPECT_EQ(result.metrics_rows, 7);
 
@@ -119,6 +121,38 @@ TEST(Runner, RunsToTheTimeLimitAndWritesEveryOutput) {
   EXPECT_EQ(summary["scenario"]["hash"], hash);
   EXPECT_TRUE(summary["time_to_goal_s"].is_null());
   EXPECT_EQ(summary["timing"]["physics"]["count"], 15);
+  EXPECT_EQ(summary["success"], false);
+
+  // The last row (tick 14) holds a mode name and the path length so far; summary.json has
+  // the path at tick 15.
+  std::vector<std::string> header, last;
+  for (auto [row, cells] : {std::pair{rows.front(), &header}, std::pair{rows.back(), &last}}) {
+    std::stringstream in(row);
+    for (std::string cell; std::getline(in, cell, ',');) cells->push_back(cell);
+  }
+  ASSERT_EQ(header.size(), last.size());
+  ASSERT_EQ(header.end()[-2], "shepherd0_mode");
+  EXPECT_TRUE(std::set<std::string>({"idle", "searching", "collecting", "lining-up", "driving", "travelling"})
+                  .contains(last.end()[-2]));
+  EXPECT_GT(std::stod(last.back()), 0.0);
+  EXPECT_LE(std::stod(last.back()), summary["shepherd_path_length_m"].get<double>() + 1e-3);
+  EXPECT_NEAR(summary["shepherd_path_lengths_m"][0].get<double>(), world.shepherdPathLengths()[0], 1e-9);
+  EXPECT_GT(summary["shepherd_path_length_m"].get<double>(), 0.0);
+}
+
+TEST(Runner, CohesionIsTheSpreadAboutTheCentreOfMass) {
+  // A square of side 2 about (5, 5): every sheep is sqrt(2) from the centre.
+  const std::vector<behaviors::Pose> square{{4, 4, 0}, {6, 4, 0}, {6, 6, 1}, {4, 6, 2}};
+  sim::Cohesion c = sim::herdCohesion(square);
+  EXPECT_NEAR(c.max, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(c.mean, std::sqrt(2.0), 1e-12);
+  // Three on a line at 0, 1, 5: centre 2, distances 2, 1, 3.
+  c = sim::herdCohesion(std::vector<behaviors::Pose>{{0, 0, 0}, {1, 0, 0}, {5, 0, 0}});
+  EXPECT_NEAR(c.max, 3.0, 1e-12);
+  EXPECT_NEAR(c.mean, 2.0, 1e-12);
+  c = sim::herdCohesion({});
+  EXPECT_EQ(c.max, 0.0);
+  EXPECT_EQ(c.mean, 0.0);
 }
 
 TEST(Runner, StopRequestEndsTheRunAfterTheCurrentTick) {

@@ -149,6 +149,34 @@ TEST(Goal, DrivingTheLastSheepInEndsTheRun) {
   EXPECT_LT(world.poses()[1].x, 16.5 + 0.5 * 0.1 + 1e-6);  // stopped the tick it got in
 }
 
+TEST(PathLength, ShepherdPathIsTheDistanceDrivenNotTheDisplacement) {
+  Scenario s = testing::smallArena({{2.0, 2.0}});
+  s.shepherds.count = 2;
+  s.shepherds.start = {{5.0, 10.0, 0.0}, {14.0, 10.0, 0.0}};
+  World world(s);
+  ASSERT_EQ(world.shepherdPathLengths().size(), 2u);
+  EXPECT_EQ(world.shepherdPathLengths()[0], 0.0);
+  // Shepherd 0 drives straight, shepherd 1 a full circle of radius v/omega = 1 m.
+  const double v = 0.5, omega = 0.5;
+  const double lap = 2.0 * std::numbers::pi / omega;  // s
+  testing::drive(world, {{0.0, 0.0}, {v, 0.0}, {v, omega}});
+  const auto ticks = static_cast<int>(std::lround(lap * s.world.control_hz));
+  for (int t = 0; t < ticks; ++t) world.controlTick();
+  const auto poses = world.poses();
+  const double straight = std::hypot(poses[1].x - 5.0, poses[1].y - 10.0);
+  EXPECT_NEAR(world.shepherdPathLengths()[0], straight, 1e-3);
+  EXPECT_GT(straight, 0.9 * v * lap);  // it did move (the wheels ramp up first)
+  // The circle: back near the start, yet it drove a circumference.
+  EXPECT_LT(std::hypot(poses[2].x - 14.0, poses[2].y - 10.0), 0.3);
+  EXPECT_NEAR(world.shepherdPathLengths()[1], 2.0 * std::numbers::pi * v / omega, 0.05 * 2.0 * std::numbers::pi);
+  // A scripted jump does not count as driving.
+  const double before = world.shepherdPathLengths()[0];
+  world.setPose(1, {15.0, 15.0, 0.0});
+  testing::driveAll(world, {});
+  world.controlTick();
+  EXPECT_LT(world.shepherdPathLengths()[0] - before, 0.05);
+}
+
 TEST(Identify, IndividualAndSharedViews) {
   // Two groups of three sheep 0.6 m apart; each shepherd sees one group.
   Scenario s = testing::smallArena({{4.0, 4.0}, {4.6, 4.0}, {15.0, 15.0}, {4.0, 4.6}, {15.6, 15.0}, {15.0, 15.6}});

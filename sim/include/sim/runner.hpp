@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -98,8 +99,21 @@ struct RunResult {
 /// that view's labelling. Used for the identified-flock count and the accuracies.
 std::vector<std::int32_t> identifiedFlocks(const Identification& identification, int sheep);
 
-/// The header line of metrics.csv (no newline).
-std::string metricsHeader();
+/// Spread of the herd: distances of the sheep to the centre of mass of all sheep.
+struct Cohesion {
+  double max = 0.0;   ///< m, farthest sheep
+  double mean = 0.0;  ///< m, mean over the sheep
+};
+/// Cohesion of the sheep at `sheep` (zeros when there are none).
+Cohesion herdCohesion(std::span<const behaviors::Pose> sheep);
+
+/// The header line of metrics.csv for a world with `shepherds` shepherds (no newline):
+/// tick, time_s, sheep_in_goal, actual_flocks (ground-truth flocks: the fragmentation),
+/// identified_flocks, the accuracies of flockid::comparePartitions, cohesion_max_m and
+/// cohesion_mean_m (herdCohesion), label_us and tick_us, then per shepherd i
+/// shepherd<i>_mode (collecting | lining-up | driving | travelling | searching | idle) and
+/// shepherd<i>_path_m (distance driven so far).
+std::string metricsHeader(int shepherds);
 
 /// Runs one World to its end, writing the outputs described at the top of this header.
 class Runner {

@@ -158,6 +158,9 @@ class World {
 
   /// What each shepherd (0..H-1) did in the last behaviours phase (Idle before the first).
   std::span<const behaviors::ShepherdMode> shepherdModes() const;
+  /// m, distance each shepherd (0..H-1) has driven since the start, summed over physics
+  /// steps (setPose jumps are not counted).
+  std::span<const double> shepherdPathLengths() const;
 
   /// Last ranger scan of robot `robot` (empty ranges when it has no ranger). Valid until
   /// the next controlTick().
