@@ -1,14 +1,15 @@
 # Four herding shepherds, 120 sheep in two flocks, and a barrier with a 12 m gateway between
 # the flocks (top) and the goal (a 24 x 14 m pen in the bottom-left, large enough that
-# sheep already delivered are out of rs of the shepherds bringing the next flock). The shepherds start below the barrier, so they
+# sheep already delivered are mostly out of rs of the shepherds bringing the next flock). The shepherds start below the barrier, so they
 # must plan (A* on the obstacle grid) to reach the flocks, then line up (line formation) and
 # drive each flock through the gateway along its own A* route.
-# Sheep model scaled by 0.2 m per unit (ra = 0.4 m, rs = 13 m); at control_hz 2 the sheep
-# move at 0.4 m/s, the shepherds cruise at 0.8 m/s.
+# Sheep model scaled by 0.125 m per unit (ra = 0.25 m, above the 0.2 m sheep diameter;
+# rs = 8.1 m); at control_hz 4 the sheep flee at 0.5 m/s, the shepherds cruise at 0.8 m/s.
+# Success: all 120 sheep in the pen (seeds 1-10: 9 succeed, seed 10 ends with 119).
 world:
   size: [50, 50]
   physics_hz: 60
-  control_hz: 2
+  control_hz: 4
   obstacles:
     - {type: rectangle, centre: [9.5, 24], size: [19, 2]}
     - {type: rectangle, centre: [40.5, 24], size: [19, 2]}
@@ -18,7 +19,7 @@ goal:
   size: [24, 14]
 sheep:
   count: 120
-  robot: {radius: 0.15}
+  robot: {radius: 0.1, wheel_base: 0.15}
   placement:
     type: clusters
     clusters:
@@ -27,7 +28,7 @@ sheep:
   ranger: {rays: 8, max_range: 1.0}
   behavior: strombom
   model:
-    scale: 0.2
+    scale: 0.125
     n_nearest: 40
 shepherds:
   count: 4
@@ -44,5 +45,4 @@ flockid:
   comm_range: 1.0
 run:
   time_limit: 3000
-  goal_fraction: 0.9  # stragglers split off at the gateway; 90 % in the pen ends the run
   seed: 1

@@ -1,9 +1,13 @@
 # Obstacles of every kind: a bitmap floor plan (maps/floorplan.png: a fence with a 10 m
 # gateway across the middle and three pillars; regenerate with tools/make_floorplan.cpp)
 # plus a rotated rectangle, a circle and a triangle. The sheep start in the top half and must
-# be brought through the gateway to the goal in the bottom-left corner.
+# be brought through the gateway by two shepherds (vision blocked by the obstacles) into a
+# 12 x 12 m pen in the bottom-left corner. Sheep model as in paper-40x40 (0.125 m per unit,
+# control_hz 4). Seeds 1-8: 6 bring all 30 sheep, 2 end with one straggler outside.
 world:
   size: [40, 40]
+  physics_hz: 60
+  control_hz: 4
   map:
     image: maps/floorplan.png
     metres_per_pixel: 0.1
@@ -14,9 +18,9 @@ world:
     - {type: circle, centre: [28, 35], radius: 1.5}
     - {type: polygon, points: [[18, 25], [22, 25], [20, 28]]}
 goal:
-  shape: circle
-  centre: [5, 5]
-  radius: 4
+  shape: rectangle
+  centre: [6, 6]
+  size: [12, 12]
 sheep:
   count: 30
   placement:
@@ -24,16 +28,22 @@ sheep:
     clusters:
       - {centre: [10, 26], spread: 1.2, count: 15}
       - {centre: [30, 28], spread: 1.2, count: 15}
+  robot: {radius: 0.1, wheel_base: 0.15}
+  ranger: {rays: 8, max_range: 1.0}
   behavior: strombom
+  model:
+    scale: 0.125
 shepherds:
-  count: 1
-  start: [[20, 37, -1.5708]]
+  count: 2
+  start: [[20, 37, -1.5708], [22, 37, -1.5708]]
   vision_radius: 12
   occlusion: true
   behavior: herd
+  params:
+    speed: 0.8
 flockid:
   method: grid
   comm_range: 1.0
 run:
-  time_limit: 400
+  time_limit: 1200
   seed: 1

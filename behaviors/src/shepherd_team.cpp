@@ -84,6 +84,49 @@ Vec2 freePointToward(const OccupancyGrid* grid, Vec2 point, Vec2 toward) {
   return point;
 }
 
+std::vector<Vec2> lookoutPoints(Vec2 arena, double vision_radius) {
+  std::vector<Vec2> points;
+  if (arena.x <= 0.0 || arena.y <= 0.0 || vision_radius <= 0.0) return points;
+  // A cell of side a x b has half-diagonal sqrt(a^2 + b^2) / 2; square cells of side
+  // 0.9 * sqrt(2) * vision keep it at 0.9 * vision.
+  const double side = 0.9 * std::sqrt(2.0) * vision_radius;
+  const int nx = std::max(1, static_cast<int>(std::ceil(arena.x / side - 1e-9)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(arena.y / side - 1e-9)));
+  for (int j = 0; j < ny; ++j) {
+    for (int k = 0; k < nx; ++k) {
+      const int i = j % 2 == 0 ? k : nx - 1 - k;
+      points.push_back({(i + 0.5) * arena.x / nx, (j + 0.5) * arena.y / ny});
+    }
+  }
+  return points;
+}
+
+int ShepherdTeam::chooseLookout(std::size_t s, Vec2 self) {
+  Member& member = members_[s];
+  if (member.lookout >= 0) return member.lookout;
+  auto taken = [&](int p) {
+    for (std::size_t o = 0; o < members_.size(); ++o) {
+      if (o != s && members_[o].lookout == p) return true;
+    }
+    return false;
+  };
+  int best = -1;
+  for (int pass = 0; pass < 2 && best < 0; ++pass) {  // pass 1: even points others head for
+    for (std::size_t p = 0; p < lookouts_.size(); ++p) {
+      const int i = static_cast<int>(p);
+      if (pass == 0 && taken(i)) continue;
+      if (best < 0) { best = i; continue; }
+      const auto b = static_cast<std::size_t>(best);
+      if (lookout_visited_[p] < lookout_visited_[b] ||
+          (lookout_visited_[p] == lookout_visited_[b] && distance(self, lookouts_[p]) < distance(self, lookouts_[b]))) {
+        best = i;
+      }
+    }
+  }
+  member.lookout = best;
+  return best;
+}
+
 ShepherdTeam::ShepherdTeam(int shepherds) : members_(static_cast<std::size_t>(std::max(shepherds, 0))) {}
 
 Vec2 aroundDisc(Vec2 self, Vec2 target, Vec2 centre, double radius, double margin) {
@@ -368,6 +411,23 @@ void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
     }
   }
 
+  // 6. Exploration bookkeeping: the lattice, and the points the shepherds are at now.
+  if (params.explore && lookouts_.empty()) {
+    lookouts_ = lookoutPoints(observations[0].arena, observations[0].vision_radius);
+    const Vec2 middle = 0.5 * observations[0].arena;
+    for (Vec2& p : lookouts_) p = freePointToward(observations[0].obstacles, p, middle);
+    lookout_visited_.assign(lookouts_.size(), -std::numeric_limits<double>::infinity());
+  }
+  for (std::size_t p = 0; p < lookouts_.size(); ++p) {
+    for (std::size_t s = 0; s < count; ++s) {
+      if (distance(observations[s].pose.position(), lookouts_[p]) > 0.5 * observations[s].vision_radius) continue;
+      lookout_visited_[p] = observations[s].time;
+      for (Member& m : members_) {
+        if (m.lookout == static_cast<int>(p)) m.lookout = -1;  // reached: choose the next
+      }
+    }
+  }
+
   // 4-5. Navigate each shepherd to its target.
   for (std::size_t s = 0; s < count; ++s) {
     Member& member = members_[s];
@@ -377,15 +437,25 @@ void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
       member.worked.clear();
       member.formed = false;
       member.report.flock = -1;
-      const bool sees_flock = std::any_of(team.begin(), team.end(), [&](const TeamFlock& f) { return f.in_view[s] >= 0; });
-      if (!sees_flock && member.seen_flock && distance(self, member.last_flock) > params.goal_tolerance) {
+      const bool sees_flock = std::any_of(team.begin(), team.end(), [&](const TeamFlock& f) {
+        return f.in_view[s] >= 0 && !f.delivered;
+      });
+      // Where it last saw a flock: once there (and nothing in view), that lead is spent.
+      if (member.seen_flock && distance(self, member.last_flock) <= std::max(params.goal_tolerance, 0.5 * obs.vision_radius)) {
+        member.seen_flock = false;
+      }
+      if (!sees_flock && member.seen_flock) {
         mode[s] = ShepherdMode::Searching;
         target[s] = member.last_flock;
+      } else if (!sees_flock && params.explore && !lookouts_.empty()) {
+        mode[s] = ShepherdMode::Searching;
+        target[s] = lookouts_[static_cast<std::size_t>(chooseLookout(s, self))];
       } else {
         mode[s] = ShepherdMode::Idle;
         target[s] = self;
       }
     }
+    if (mode[s] != ShepherdMode::Searching || flock_of[s] >= 0) member.lookout = -1;
     member.report.mode = mode[s];
     member.report.target = target[s];
     if (mode[s] == ShepherdMode::Idle) {

@@ -58,6 +58,8 @@ void World::Impl::behave() {
     obs.control_period = control_dt;
     obs.drive = {robot.limits.max_wheel_speed, robot.limits.wheel_base};
     obs.body_radius = robot.radius;
+    obs.vision_radius = scenario.shepherds.vision_radius;
+    obs.arena = scenario.world.size;
     obs.obstacles = &planner_grid;
   }
   const behaviors::ShepherdParams& params = scenario.shepherds.params;

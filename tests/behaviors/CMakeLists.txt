@@ -12,5 +12,5 @@ herdsim_add_test(behaviors_herding_kinematic_test SOURCES herding_kinematic_test
 herdsim_add_test(behaviors_flock_identifier_test SOURCES flock_identifier_test.cpp DEPS behaviors)
 # Scenario regression tests run the real binary, so it must be built first.
 find_package(nlohmann_json REQUIRED)
-herdsim_add_test(behaviors_scenario_regression_test SOURCES scenario_regression_test.cpp DEPS nlohmann_json::nlohmann_json)
+herdsim_add_test(behaviors_scenario_regression_test SOURCES scenario_regression_test.cpp DEPS sim nlohmann_json::nlohmann_json)
 add_dependencies(behaviors_scenario_regression_test herdsim)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -219,6 +220,93 @@ TEST(ShepherdTeam, DeliveredFlocksAreLeftAloneAndUnseenFlocksSearched) {
   team.step(obs, views, params, cmd);
   EXPECT_EQ(team.report(0).mode, ShepherdMode::Searching);
   EXPECT_NEAR(distance(team.report(0).target, {25, 25}), 0.0, 1e-9);
+}
+
+TEST(ShepherdTeam, LookoutPointsCoverTheArenaInBackAndForthRows) {
+  EXPECT_TRUE(lookoutPoints({0, 0}, 10).empty());
+  Rng rng(7, 0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vec2 arena{rng.uniform(1.0, 80.0), rng.uniform(1.0, 80.0)};
+    const double vision = rng.uniform(2.0, 30.0);
+    const std::vector<Vec2> points = lookoutPoints(arena, vision);
+    ASSERT_FALSE(points.empty());
+    // Every point of the arena is within 0.9 vision of a lookout (sampled, corners included).
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 q = k < 4 ? Vec2{(k % 2) * arena.x, (k / 2) * arena.y}
+                           : Vec2{rng.uniform(0.0, arena.x), rng.uniform(0.0, arena.y)};
+      double nearest = 1e300;
+      for (const Vec2& p : points) nearest = std::min(nearest, distance(p, q));
+      EXPECT_LE(nearest, 0.9 * vision + 1e-9) << trial;
+    }
+    // Inside the arena, bottom-left first, each next point one cell over or one row up.
+    double cell_w = 2 * points.front().x, cell_h = 2 * points.front().y;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      EXPECT_GT(points[i].x, 0.0);
+      EXPECT_LT(points[i].x, arena.x);
+      EXPECT_GT(points[i].y, 0.0);
+      EXPECT_LT(points[i].y, arena.y);
+      if (i == 0) continue;
+      const Vec2 step = points[i] - points[i - 1];
+      const bool along = std::abs(std::abs(step.x) - cell_w) < 1e-9 && std::abs(step.y) < 1e-9;
+      const bool up = std::abs(step.x) < 1e-9 && std::abs(step.y - cell_h) < 1e-9;
+      EXPECT_TRUE(along || up) << trial << " " << i;
+    }
+  }
+}
+
+TEST(ShepherdTeam, ShepherdsWithNoFlockInViewSweepTheArena) {
+  ShepherdParams params;
+  ShepherdTeam team(2);
+  std::vector<ShepherdObservation> obs{shepherdAt({3, 37}), shepherdAt({37, 3})};
+  for (ShepherdObservation& o : obs) {
+    o.arena = {40, 40};
+    o.vision_radius = 10;
+  }
+  const std::vector<Vec2> lookouts = lookoutPoints({40, 40}, 10);
+  const std::vector<TrackedFlock> none;
+  std::vector<std::span<const TrackedFlock>> views{none, none};
+  std::vector<DriveCommand> cmd(2);
+  std::vector<int> visits(lookouts.size(), 0);
+  for (int step = 0; step < 40; ++step) {
+    team.step(obs, views, params, cmd);
+    for (int s = 0; s < 2; ++s) {
+      ASSERT_EQ(team.report(s).mode, ShepherdMode::Searching);
+      const Vec2 target = team.report(s).target;
+      const auto it = std::find_if(lookouts.begin(), lookouts.end(), [&](Vec2 p) { return distance(p, target) < 1e-9; });
+      ASSERT_NE(it, lookouts.end()) << "target is not a lookout point";
+      if (step == 0) {
+        // First the nearest lookout it is not already at (within half its vision).
+        const Vec2 self = obs[static_cast<std::size_t>(s)].pose.position();
+        for (const Vec2& p : lookouts) {
+          if (distance(self, p) > 5.0) {
+            EXPECT_LE(distance(self, target), distance(self, p) + 1e-9);
+          }
+        }
+      }
+      ++visits[static_cast<std::size_t>(it - lookouts.begin())];
+    }
+    EXPECT_GT(distance(team.report(0).target, team.report(1).target), 1e-9) << "both head for the same point";
+    // Jump each shepherd to its target, a second later: the next step sends it on.
+    for (int s = 0; s < 2; ++s) {
+      const Vec2 t = team.report(s).target;
+      obs[static_cast<std::size_t>(s)].pose = {t.x, t.y, 0.0};
+      obs[static_cast<std::size_t>(s)].time = step + 1.0;
+    }
+  }
+  // 80 targets over the points: least recently visited first means every point gets its
+  // share, give or take one round.
+  const int share = 80 / static_cast<int>(lookouts.size());
+  for (int v : visits) {
+    EXPECT_GE(v, share - 1);
+    EXPECT_LE(v, share + 2);
+  }
+
+  // With explore off, a shepherd that sees nothing waits.
+  params.explore = false;
+  ShepherdTeam idle(2);
+  idle.step(obs, views, params, cmd);
+  EXPECT_EQ(idle.report(0).mode, ShepherdMode::Idle);
+  EXPECT_EQ(cmd[0].v, 0.0);
 }
 
 TEST(ShepherdTeam, PlansAroundStaticObstacles) {

@@ -92,6 +92,8 @@ struct ShepherdObservation {
   double control_period = 0.1;     ///< s, time between control ticks (1 / control_hz)
   DriveLimits drive;               ///< this robot's wheel limits
   double body_radius = 0.2;        ///< m, this robot's footprint radius
+  double vision_radius = 10.0;     ///< m, how far it sees sheep
+  Vec2 arena{0.0, 0.0};            ///< m, arena size: the field is [0, x] x [0, y] (0: unknown)
   /// Static obstacles for path planning, already inflated by the robot radius (see
   /// behaviors::inflated); null or empty = plan straight lines. Filled once by sim.
   const OccupancyGrid* obstacles = nullptr;

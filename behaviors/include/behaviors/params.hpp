@@ -171,6 +171,7 @@ struct ShepherdParams {
   double replan_distance = 1.0;     ///< m, replan when the target moved this far
   double flock_margin = 1.0;        ///< m, a flock's route keeps this much farther from obstacles than a robot
   double minor_fraction = 0.2;      ///< flocks smaller than this fraction of the largest wait their turn
+  bool explore = true;              ///< `herd`: with no flock in view, sweep the arena to find one
   StrombomShepherdParams strombom;  ///< `strombom` heuristic
   AvoidanceParams avoidance;        ///< walls, obstacles and other robots
   DriveParams drive;                ///< heading -> (v, omega)
@@ -192,6 +193,7 @@ struct ShepherdParams {
     v.field("replan_distance", replan_distance, "m", "replan when the target moved this far", Limits::positive());
     v.field("flock_margin", flock_margin, "m", "herd: extra clearance of a flock's route from obstacles", Limits::nonNegative());
     v.field("minor_fraction", minor_fraction, "", "herd: flocks smaller than this fraction of the largest get shepherds last", Limits::unit());
+    v.field("explore", explore, "", "herd: with no undelivered flock in view, visit a lattice of lookout points covering the arena (false: wait)");
     v.section("strombom", strombom, "Stromboem single-shepherd heuristic");
     v.section("avoidance", avoidance, "ranger-based obstacle avoidance");
     v.section("drive", drive, "heading to (v, omega) mapping");

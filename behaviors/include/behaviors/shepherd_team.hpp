@@ -32,9 +32,15 @@
 //     when static obstacles block the straight line, A* on the occupancy grid gives
 //     waypoints (replanned when the target moves replan_distance).
 //  5. Ranger obstacle avoidance on top, then the shared (v, omega) mapping.
+//  6. Exploration (explore = true): a shepherd with no undelivered flock in view first goes
+//     to where it last saw one, then visits lookout points (lookoutPoints: a lattice whose
+//     cells are all within 0.9 vision radius of their centre): the least recently visited
+//     point first, nearest on ties, never one another explorer is heading for while others
+//     are left. A point counts as visited when any shepherd comes within half its vision
+//     radius. Shepherds sweep the field this way until they find the flocks they cannot see.
 // Modes: collecting (approaching its flock), lining up (k > 1, not yet formed), driving
-// (formed and pushing), searching (no flock in view: heading for where it last saw one),
-// idle (nothing to do).
+// (formed and pushing), searching (no flock in view: heading for where it last saw one, or
+// exploring), idle (nothing to do: explore is off).
 
 #include <cstdint>
 #include <span>
@@ -88,7 +94,10 @@ class ShepherdTeam {
     bool has_path = false;
     std::vector<Vec2> flock_route;     // A* route of its flock to the goal (crew leader only)
     Vec2 flock_route_from;             // flock centre when the route was planned
+    int lookout = -1;                  // lookout point it is exploring toward, -1 none
   };
+  // Lookout point for exploring shepherd `s`: keeps its current one, else picks per rule 6.
+  int chooseLookout(std::size_t s, Vec2 self);
   // Next point the flock at `centre` (radius m) should be driven to: the goal when it is in
   // sight, else the next waypoint of an A* route planned on the grid grown by flock_margin.
   Vec2 flockWaypoint(Member& leader, const OccupancyGrid* grid, Vec2 centre, double radius, Vec2 goal,
@@ -98,7 +107,15 @@ class ShepherdTeam {
   OccupancyGrid flock_grid_;                     // obstacles grown by flock_margin
   const OccupancyGrid* flock_grid_source_ = nullptr;
   double flock_grid_margin_ = -1.0;
+  std::vector<Vec2> lookouts_;           // exploration lattice (built on first need)
+  std::vector<double> lookout_visited_;  // s, when each was last visited (-inf: never)
 };
+
+/// Lookout points covering the arena [0, arena.x] x [0, arena.y] for a shepherd that sees
+/// `vision_radius` m: the centres of an nx x ny grid of equal cells, with nx and ny the
+/// fewest for which every point of a cell lies within 0.9 vision_radius of its centre.
+/// Rows go back and forth (boustrophedon) from the bottom-left. Empty when the arena is 0.
+std::vector<Vec2> lookoutPoints(Vec2 arena, double vision_radius);
 
 /// Aim point that takes a robot at `self` to `target` around the disc (`centre`, `radius`)
 /// instead of through it: `target` itself when the segment clears the disc, else a point past
