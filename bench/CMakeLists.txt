@@ -22,3 +22,7 @@ herdsim_add_bench(bench_render SOURCES render_bench.cpp DEPS render)
 herdsim_add_bench(bench_sweep SOURCES sweep_bench.cpp DEPS sim)
 target_compile_definitions(bench_sweep PRIVATE HERDSIM_BIN_PATH="$<TARGET_FILE:herdsim>")
 add_dependencies(bench_sweep herdsim)
+
+# swarm-1000 from its scenario file: real-time factor and per-phase breakdown (issue 4).
+herdsim_add_bench(bench_swarm SOURCES swarm_bench.cpp DEPS sim)
+target_compile_definitions(bench_swarm PRIVATE HERDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
