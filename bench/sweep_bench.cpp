@@ -1,9 +1,10 @@
-// Sweep throughput: runs per minute of a small real sweep (16 runs of a 20-sheep scenario,
-// each a `herdsim run` child process) with -j 1, 2, ... and the parallel efficiency
-// (runs/min at -j N) / (N x runs/min at -j 1), which bench/results/sweep.md records.
+// Sweep throughput: runs per minute of a small real sweep (32 runs of a 20-sheep scenario,
+// each a `herdsim run` child process) with -j 1 and -j 2, and the parallel efficiency
+// (runs/min at -j N) / (N x runs/min at -j 1) as the counter `efficiency` of the -j N rows
+// (against the mean of the -j 1 repetitions of the same process run). Bar (issue 7): >= 85% on 2 cores.
 //
-//   ./build/bench/bench_sweep --benchmark_min_time=1x   (one sweep per -j; several repetitions
-//                                                        with --benchmark_repetitions=3)
+//   scripts/bench.sh sweep                 (one sweep per -j; repetitions with
+//                                           -- --benchmark_repetitions=3)
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -18,9 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 20 sheep in two flocks and one herding shepherd for 60 simulated seconds, no trajectory:
-// a few tenths of a second of wall time per run on this machine, so that process start-up
-// (a few ms) does not dominate.
+// 20 sheep in two flocks and one herding shepherd for up to 1500 simulated seconds (with
+// n_nearest <= 8 few runs finish early), no trajectory: 0.6-1 s of wall time per run on this
+// machine, so that process start-up and the sweep's own work (a few ms per run) do not
+// dominate.
 const char* kScenario =
     "name: bench-small\n"
     "world: {size: [20, 20]}\n"
@@ -34,13 +36,13 @@ const char* kScenario =
     "      - {centre: [16, 8], spread: 0.8, count: 8}\n"
     "  behavior: strombom\n"
     "shepherds: {count: 1, start: [[18, 18, 3.14159]], behavior: herd}\n"
-    "run: {time_limit: 60}\n"
+    "run: {time_limit: 1500}\n"
     "output: {trajectory: false}\n";
 
 const char* kSweep =
     "scenario: small.yaml\n"
     "parameters:\n"
-    "  sheep.model.n_nearest: [5, 10, 15, 20]\n"
+    "  sheep.model.n_nearest: [1, 2, 3, 4, 5, 6, 7, 8]\n"
     "seeds: 4\n";
 
 void BM_SweepThroughput(benchmark::State& state) {
@@ -68,10 +70,21 @@ void BM_SweepThroughput(benchmark::State& state) {
       state.SkipWithError(("sweep failed: " + err.str()).c_str());
       break;
     }
-    runs += 16;
+    runs += 32;
   }
+  const double per_min = seconds > 0 ? 60.0 * static_cast<double>(runs) / seconds : 0.0;
   state.counters["runs"] = static_cast<double>(runs);
-  state.counters["runs_per_min"] = seconds > 0 ? 60.0 * static_cast<double>(runs) / seconds : 0.0;
+  state.counters["runs_per_min"] = per_min;
+  // -j 1 runs first (registration order, all its repetitions): later rows compare against
+  // the mean of its repetitions.
+  static double serial_sum = 0.0;
+  static int serial_count = 0;
+  if (jobs == 1) {
+    serial_sum += per_min;
+    ++serial_count;
+  }
+  const double serial_per_min = serial_count > 0 ? serial_sum / serial_count : 0.0;
+  state.counters["efficiency"] = serial_per_min > 0 ? per_min / (static_cast<double>(jobs) * serial_per_min) : 0.0;
   fs::remove_all(dir);
 }
 

@@ -114,10 +114,11 @@ csv_to_markdown() {
         name = substr(name, 1, RSTART - 1)
       }
       if (kind == "stddev" || kind == "cv" || kind == "max") next
-      # Drop run options (min_time:..., repeats:..., real_time, ...) from the shown name.
+      # Drop run options (min_time:..., repeats:..., real_time, ...) from the shown name; named
+      # arguments (j:2) stay.
       m = split(name, part, "/"); shown = ""
       for (i = 1; i <= m; i++) {
-        if (part[i] ~ /:/ || part[i] == "real_time" || part[i] == "manual_time") continue
+        if (part[i] ~ /^(min_time|min_warmup_time|repeats|iterations|threads):/ || part[i] == "real_time" || part[i] == "manual_time") continue
         shown = shown (shown == "" ? "" : "/") part[i]
       }
       rank = (kind == "min") ? 4 : (kind == "median") ? 3 : (kind == "mean") ? 2 : 1
