@@ -138,7 +138,7 @@ int renderRun(const fs::path& run_dir, const fs::path& out_dir, const FrameArgs&
   frame_args.frames = true;
   render::FrameExporter exporter(frameExportOptions(scenario, frame_args, out_dir, fps));
   if (!quiet) {
-    const auto& o = exporter.renderer().options();
+    const auto& o = exporter.renderOptions();
     std::fprintf(stderr, "herdsim: rendering %s at %dx%d with %s\n", trajectory_file.c_str(), o.width, o.height,
                  exporter.glInfo().c_str());
   }
@@ -150,7 +150,7 @@ int renderRun(const fs::path& run_dir, const fs::path& out_dir, const FrameArgs&
     sim::Snapshot snapshot = replay.next(record, header);
     if (index++ % every != 0) continue;
     if (args.links) snapshot.links = render::linksWithin(snapshot, scenario.flockid.comm_range);
-    exporter.add(snapshot);
+    exporter.add(std::move(snapshot));
   }
   exporter.close();
   if (reader.truncated())

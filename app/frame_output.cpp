@@ -21,7 +21,7 @@ class FrameObserver : public sim::TickObserver {
     const double fps = scenario_.world.control_hz / every_;
     exporter_ = std::make_unique<render::FrameExporter>(frameExportOptions(scenario_, args_, out_dir, fps));
     if (!quiet_) {
-      const auto& o = exporter_->renderer().options();
+      const auto& o = exporter_->renderOptions();
       std::fprintf(stderr, "herdsim: frames %dx%d every %d ticks with %s\n", o.width, o.height, every_,
                    exporter_->glInfo().c_str());
     }
@@ -49,7 +49,7 @@ class FrameObserver : public sim::TickObserver {
   void add(const sim::World& world) {
     sim::Snapshot snapshot = world.snapshot(true);
     if (args_.links) snapshot.links = render::linksWithin(snapshot, scenario_.flockid.comm_range);
-    exporter_->add(snapshot);
+    exporter_->add(std::move(snapshot));
   }
 
   sim::Scenario scenario_;

@@ -1,7 +1,10 @@
 #include "render/contact_sheet.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 #include "render/palette.hpp"
 #include "render/png_io.hpp"
@@ -36,8 +39,13 @@ Image contactSheet(const std::vector<Image>& frames, const ContactSheetOptions& 
     sheet.rgb[i + 2] = kOutside.b;
   }
   for (int i = 0; i < count; ++i) {
-    const Image cell = resizeArea(frames[i], cell_w, cell_h);
-    blit(cell, sheet, gap + (i % columns) * (cell_w + gap), gap + (i / columns) * (cell_h + gap));
+    const auto k = static_cast<std::size_t>(i);
+    const int x = gap + (i % columns) * (cell_w + gap), y = gap + (i / columns) * (cell_h + gap);
+    if (frames[k].width == cell_w && frames[k].height == cell_h) {
+      blit(frames[k], sheet, x, y);  // already cell-sized
+    } else {
+      blit(resizeArea(frames[k], cell_w, cell_h), sheet, x, y);
+    }
   }
   return sheet;
 }
@@ -45,10 +53,41 @@ Image contactSheet(const std::vector<Image>& frames, const ContactSheetOptions& 
 void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, const std::filesystem::path& out,
                        const ContactSheetOptions& options) {
   if (frame_files.empty()) return;
-  std::vector<Image> frames;
-  for (std::int64_t index : evenlySpaced(static_cast<std::int64_t>(frame_files.size()), options.columns * options.rows))
-    frames.push_back(readPng(frame_files[static_cast<std::size_t>(index)]));
-  writePng(out, contactSheet(frames, options), PngOptions{3, false});
+  const std::vector<std::int64_t> picked =
+      evenlySpaced(static_cast<std::int64_t>(frame_files.size()), options.columns * options.rows);
+  // Decoding and downscaling the frames is most of the work and the run is over by now:
+  // spread it over the cores. Each cell depends only on its frame, so the sheet is the same.
+  std::vector<Image> cells(picked.size());
+  std::vector<std::exception_ptr> errors(picked.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < picked.size(); i = next++) {
+      try {
+        const Image frame = readPng(frame_files[static_cast<std::size_t>(picked[i])]);
+        const int cell_w = std::min(frame.width, options.cell_width);
+        const int cell_h = std::max(1, static_cast<int>(std::lround(static_cast<double>(frame.height) * cell_w / frame.width)));
+        cells[i] = frame.width == cell_w ? frame : resizeArea(frame, cell_w, cell_h);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const unsigned helpers = std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()), 4u) - 1;
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < helpers && t + 1 < picked.size(); ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  // Frames of different sizes cannot share a grid: lay out what the first one's cell holds.
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    if (cells[i].width != cells[0].width || cells[i].height != cells[0].height)
+      cells[i] = resizeArea(cells[i], cells[0].width, cells[0].height);
+  }
+  ContactSheetOptions layout = options;
+  layout.cell_width = cells[0].width;
+  writePng(out, contactSheet(cells, layout), PngOptions{3, false});
 }
 
 }  // namespace render

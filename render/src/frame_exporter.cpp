@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <cstdio>
+#include <future>
 #include <stdexcept>
 
 namespace render {
@@ -16,8 +17,7 @@ double threadSeconds() {
 }
 }  // namespace
 
-FrameExporter::FrameExporter(FrameExportOptions options)
-    : options_(std::move(options)), renderer_(options_.render) {
+FrameExporter::FrameExporter(FrameExportOptions options) : options_(std::move(options)) {
   if (options_.queue_capacity < 1) options_.queue_capacity = 1;
   if (options_.write_frames) {
     std::error_code ec;
@@ -25,9 +25,42 @@ FrameExporter::FrameExporter(FrameExportOptions options)
     if (ec) throw std::runtime_error((options_.dir / "frames").string() + ": cannot create: " + ec.message());
   }
   if (options_.trail_length >= 2) trails_ = std::make_unique<Trails>(options_.trail_length);
-  if (!options_.video.empty())
-    video_ = std::make_unique<VideoWriter>(options_.video, options_.render.width, options_.render.height,
-                                           options_.video_fps);
+  // The OSMesa context is made, used and destroyed on the render thread; wait until it
+  // exists (or could not be made) so that errors surface here.
+  {
+    std::promise<std::string> made;
+    std::future<std::string> info = made.get_future();
+    renderer_ = std::thread([this, made = std::move(made)]() mutable {
+      std::unique_ptr<Renderer> renderer;
+      try {
+        renderer = std::make_unique<Renderer>(options_.render);
+      } catch (...) {
+        made.set_exception(std::current_exception());
+        return;
+      }
+      made.set_value(renderer->glInfo());
+      renderLoop(*renderer);
+    });
+    try {
+      gl_info_ = info.get();
+    } catch (...) {
+      renderer_.join();
+      throw;
+    }
+  }
+  try {
+    if (!options_.video.empty())
+      video_ = std::make_unique<VideoWriter>(options_.video, options_.render.width, options_.render.height,
+                                             options_.video_fps);
+  } catch (...) {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    changed_.notify_all();
+    renderer_.join();
+    throw;
+  }
   encoder_ = std::thread([this] { encodeLoop(); });
 }
 
@@ -45,36 +78,72 @@ std::filesystem::path FrameExporter::framePath(std::int64_t index) const {
   return options_.dir / "frames" / name;
 }
 
+double FrameExporter::renderSeconds() const {
+  std::lock_guard lock(mutex_);
+  return render_seconds_;
+}
+
 double FrameExporter::encodeSeconds() const {
   std::lock_guard lock(mutex_);
   return encode_seconds_;
 }
 
-void FrameExporter::add(const sim::Snapshot& snapshot) {
+void FrameExporter::fail(std::exception_ptr error) {
+  std::lock_guard lock(mutex_);
+  if (!error_) error_ = std::move(error);
+  snapshots_.clear();
+  queue_.clear();
+  changed_.notify_all();
+}
+
+void FrameExporter::add(sim::Snapshot snapshot) {
   if (closed_) throw std::logic_error("FrameExporter::add after close");
-  Job job;
-  job.index = next_index_;
-  {
-    std::lock_guard lock(mutex_);
-    if (error_) std::rethrow_exception(error_);
-    if (!spare_.empty()) {
-      job.image = std::move(spare_.back());
-      spare_.pop_back();
-    }
-  }
-  const double start = threadSeconds();
-  if (trails_) trails_->record(snapshot);
-  renderer_.render(snapshot, job.image, trails_.get());
-  render_seconds_ += threadSeconds() - start;
   {
     std::unique_lock lock(mutex_);
     // Back-pressure: wait for room rather than drop the frame.
-    changed_.wait(lock, [this] { return queue_.size() < options_.queue_capacity || error_; });
+    changed_.wait(lock, [this] { return snapshots_.size() < options_.queue_capacity || error_; });
     if (error_) std::rethrow_exception(error_);
-    queue_.push_back(std::move(job));
+    snapshots_.push_back(std::move(snapshot));
   }
   changed_.notify_all();
   ++next_index_;
+}
+
+void FrameExporter::renderLoop(Renderer& renderer) {
+  for (std::int64_t index = 0;; ++index) {
+    sim::Snapshot snapshot;
+    Job job;
+    job.index = index;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [this] { return !snapshots_.empty() || stopping_ || error_; });
+      if (error_ || snapshots_.empty()) break;
+      snapshot = std::move(snapshots_.front());
+      snapshots_.pop_front();
+      if (!spare_.empty()) {
+        job.image = std::move(spare_.back());
+        spare_.pop_back();
+      }
+    }
+    changed_.notify_all();
+    const double start = threadSeconds();
+    try {
+      if (trails_) trails_->record(snapshot);
+      renderer.render(snapshot, job.image, trails_.get());
+    } catch (...) {
+      fail(std::current_exception());
+      break;
+    }
+    std::unique_lock lock(mutex_);
+    render_seconds_ += threadSeconds() - start;
+    changed_.wait(lock, [this] { return queue_.size() < options_.queue_capacity || error_; });
+    if (error_) break;
+    queue_.push_back(std::move(job));
+    changed_.notify_all();
+  }
+  std::lock_guard lock(mutex_);
+  rendered_all_ = true;
+  changed_.notify_all();
 }
 
 void FrameExporter::encodeLoop() {
@@ -83,8 +152,8 @@ void FrameExporter::encodeLoop() {
     Job job;
     {
       std::unique_lock lock(mutex_);
-      changed_.wait(lock, [this] { return !queue_.empty() || stopping_; });
-      if (queue_.empty()) return;
+      changed_.wait(lock, [this] { return !queue_.empty() || rendered_all_ || error_; });
+      if (error_ || queue_.empty()) return;
       job = std::move(queue_.front());
       queue_.pop_front();
     }
@@ -97,10 +166,7 @@ void FrameExporter::encodeLoop() {
       }
       if (video_) video_->write(job.image);
     } catch (...) {
-      std::lock_guard lock(mutex_);
-      error_ = std::current_exception();
-      queue_.clear();
-      changed_.notify_all();
+      fail(std::current_exception());
       return;
     }
     std::lock_guard lock(mutex_);
@@ -117,6 +183,7 @@ void FrameExporter::close() {
     stopping_ = true;
   }
   changed_.notify_all();
+  if (renderer_.joinable()) renderer_.join();
   if (encoder_.joinable()) encoder_.join();
   if (error_) {
     video_.reset();

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "render/frame_exporter.hpp"
 #include "test_scene.hpp"
@@ -54,7 +56,13 @@ TEST_F(VideoTest, ExporterWritesAVideoWithEveryFrame) {
       s.tick = k;
       exporter.add(s);
     }
+    // While it is being written the video has its partial name (ffmpeg creates it once the
+    // first frames reach it through the pipeline).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!fs::exists(dir_ / "run.partial.mp4") && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     EXPECT_TRUE(fs::exists(dir_ / "run.partial.mp4"));
+    EXPECT_FALSE(fs::exists(o.video));
     exporter.close();
   }
   ASSERT_TRUE(fs::exists(o.video));

@@ -1,8 +1,10 @@
 #pragma once
-// Frame export while a run simulates: each frame is rendered on the calling (simulation)
-// thread, then PNG-encoded and written on one background thread, so simulating and encoding
-// overlap on two cores. The queue between them is bounded and blocks the producer when full:
-// no frame is ever dropped. Frames go to DIR/frames/frame_000000.png, ... (temp file +
+// Frame export while a run simulates, as a three-stage pipeline: the calling (simulation)
+// thread only hands over a snapshot; a render thread (which owns the OSMesa context) draws
+// it; an encoder thread PNG-encodes and writes it. Simulating, rendering and encoding
+// overlap on two cores, and the simulation thread never waits for a draw (on swarm-1000 a
+// frame costs about as much CPU to render and encode as a tick costs to simulate). Both
+// queues are bounded and block the stage before them when full: no frame is ever dropped. Frames go to DIR/frames/frame_000000.png, ... (temp file +
 // rename, so only complete PNGs ever carry the name); close() writes DIR/overview.png.
 
 #include <condition_variable>
@@ -32,7 +34,7 @@ struct FrameExportOptions {
   RenderOptions render;                ///< frame size and overlays
   PngOptions png;                      ///< PNG compression (level 1, filter NONE by default)
   bool write_frames = true;            ///< write PNG frames (and the overview)
-  std::size_t queue_capacity = 4;      ///< frames waiting for the encoder, >= 1
+  std::size_t queue_capacity = 4;      ///< snapshots waiting for the renderer, and frames for the encoder, >= 1
   int trail_length = 0;                ///< frames of trail per robot (0: no trails)
   std::filesystem::path video;         ///< H.264 video to write through ffmpeg (empty: none)
   double video_fps = 10.0;             ///< frames/s of the video (control_hz / every)
@@ -43,17 +45,18 @@ struct FrameExportOptions {
 /// Renders snapshots and writes them as numbered PNG frames (and optionally a video).
 class FrameExporter {
  public:
-  /// Creates dir/frames, the renderer (OSMesa context) and the encoder thread, and starts
-  /// ffmpeg when a video is asked for. Throws std::runtime_error when any of that fails.
+  /// Creates dir/frames, the render thread with its renderer (OSMesa context) and the
+  /// encoder thread, and starts ffmpeg when a video is asked for. Throws std::runtime_error
+  /// when any of that fails (the renderer's error when no context can be made).
   explicit FrameExporter(FrameExportOptions options);
   /// Calls close(); errors there are printed to stderr, since destructors must not throw.
   ~FrameExporter();
   FrameExporter(const FrameExporter&) = delete;
   FrameExporter& operator=(const FrameExporter&) = delete;
 
-  /// Renders `snapshot` as the next frame and queues it for encoding; blocks while the
-  /// queue is full. Rethrows an error the encoder thread hit (disk full, ffmpeg gone).
-  void add(const sim::Snapshot& snapshot);
+  /// Queues `snapshot` to be rendered as the next frame; blocks while the render queue is
+  /// full. Rethrows an error the render or encoder thread hit (disk full, ffmpeg gone).
+  void add(sim::Snapshot snapshot);
   /// Waits until every queued frame is written, stops the encoder, finishes the video and
   /// writes the overview. Idempotent. Rethrows an encoder error.
   void close();
@@ -65,11 +68,11 @@ class FrameExporter {
   /// Path of the overview (dir/overview.png).
   std::filesystem::path overviewPath() const { return options_.dir / "overview.png"; }
   /// The renderer's OpenGL version and driver.
-  const std::string& glInfo() const { return renderer_.glInfo(); }
-  /// The renderer (for its camera, options).
-  const Renderer& renderer() const { return renderer_; }
-  /// CPU seconds spent so far rendering on the caller's thread.
-  double renderSeconds() const { return render_seconds_; }
+  const std::string& glInfo() const { return gl_info_; }
+  /// The frame size and overlays it renders with.
+  const RenderOptions& renderOptions() const { return options_.render; }
+  /// CPU seconds spent so far rendering on the render thread (all of it once close() returned).
+  double renderSeconds() const;
   /// CPU seconds spent so far encoding and writing on the encoder thread (all of it once
   /// close() returned).
   double encodeSeconds() const;
@@ -81,24 +84,29 @@ class FrameExporter {
     std::int64_t index = 0;
     Image image;
   };
+  void renderLoop(Renderer& renderer);
   void encodeLoop();
+  void fail(std::exception_ptr error);  // records the first error, wakes every stage
 
   FrameExportOptions options_;
-  Renderer renderer_;
-  std::unique_ptr<Trails> trails_;
+  std::string gl_info_;
+  std::unique_ptr<Trails> trails_;     // render thread only
   std::unique_ptr<VideoWriter> video_;
   std::int64_t next_index_ = 0;
-  double render_seconds_ = 0;
   double overview_seconds_ = 0;
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<Job> queue_;          // rendered, waiting for the encoder
-  std::vector<Image> spare_;       // encoded images, reused by the next render
-  bool stopping_ = false;
+  std::deque<sim::Snapshot> snapshots_;  // waiting for the renderer
+  std::deque<Job> queue_;                // rendered, waiting for the encoder
+  std::vector<Image> spare_;             // encoded images, reused by the next render
+  bool stopping_ = false;                // no more snapshots: the render thread drains and ends
+  bool rendered_all_ = false;            // the render thread ended: the encoder drains and ends
   bool closed_ = false;
   std::exception_ptr error_;
+  double render_seconds_ = 0;
   double encode_seconds_ = 0;
+  std::thread renderer_;
   std::thread encoder_;
 };
 
