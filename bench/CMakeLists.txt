@@ -17,6 +17,9 @@ herdsim_add_bench(bench_world SOURCES world_bench.cpp DEPS sim)
 
 # Off-screen rendering and PNG frame export (render only, encode only, whole export).
 herdsim_add_bench(bench_render SOURCES render_bench.cpp DEPS render)
+target_compile_definitions(bench_render PRIVATE HERDSIM_BIN_PATH="$<TARGET_FILE:herdsim>"
+                                                HERDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bench_render herdsim)
 
 # Sweep throughput (runs/min) with -j 1 and -j 2: real `herdsim run` child processes.
 herdsim_add_bench(bench_sweep SOURCES sweep_bench.cpp DEPS sim)

@@ -8,8 +8,10 @@
 // sheep a little so the encoder sees fresh pixels.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -124,8 +126,9 @@ void BM_Encode(benchmark::State& state) {
 }
 BENCHMARK(BM_Encode)->Apply(sizes);
 
-// The whole export: 40 frames per iteration (39 timed) through a FrameExporter (render here, encode and
-// write PNGs on its thread, queue of 4), including the final flush; no overview.
+// The whole export: 40 frames per iteration through a FrameExporter (render and encode +
+// write on its two threads, queues of 4), including the final flush; no overview. The first
+// frame is handed over untimed, but it is drawn (shader compilation) while the clock runs.
 void BM_Export(benchmark::State& state) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("herdsim_bench_render_" + std::to_string(::getpid()));
@@ -153,6 +156,44 @@ void BM_Export(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * (frames - 1), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Export)->Apply(sizes);
+
+// A whole run of the real CLI: `herdsim run scenarios/swarm-1000.yaml` for 150 simulated s
+// (300 control ticks), without frames (frames:0) and exporting a frame every control tick at
+// 800x800 (frames:1). Wall time of the process, start-up, overview and flush included.
+// Counters: frames_per_s = frames written / wall s (bar, issue 5: >= 100), slowdown = wall
+// time relative to the frames:0 row of the same process run.
+void BM_SwarmRun(benchmark::State& state) {
+  namespace fs = std::filesystem;
+  const bool frames = state.range(0) != 0;
+  const fs::path dir = fs::temp_directory_path() / ("herdsim_bench_swarm_" + std::to_string(::getpid()));
+  const std::string command = std::string(HERDSIM_BIN_PATH) + " run '" + HERDSIM_SOURCE_DIR +
+                              "/scenarios/swarm-1000.yaml' --set run.time_limit=150 --quiet --out '" + dir.string() +
+                              "'" + (frames ? " --frames --every 1 --size 800x800" : "");
+  double seconds = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    fs::remove_all(dir);
+    state.ResumeTiming();
+    const auto start = std::chrono::steady_clock::now();
+    if (std::system(command.c_str()) != 0) {
+      state.SkipWithError(("failed: " + command).c_str());
+      break;
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  std::size_t written = 0;
+  if (frames) {
+    for (const auto& entry : fs::directory_iterator(dir / "frames")) written += entry.path().extension() == ".png";
+  }
+  fs::remove_all(dir);
+  const double per_run = seconds / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  static double plain_seconds = 0.0;  // frames:0 runs first (registration order)
+  if (!frames) plain_seconds = per_run;
+  state.counters["frames"] = static_cast<double>(written);
+  state.counters["frames_per_s"] = per_run > 0 ? static_cast<double>(written) / per_run : 0.0;
+  state.counters["slowdown"] = plain_seconds > 0 ? per_run / plain_seconds : 0.0;
+}
+BENCHMARK(BM_SwarmRun)->ArgName("frames")->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 
