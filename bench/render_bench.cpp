@@ -1,5 +1,5 @@
 // Off-screen rendering and frame export: render only, PNG encode only, and the whole export
-// (render on this thread, encode + write on the exporter's thread) in frames/s, at 800x800
+// (FrameExporter: render and encode + write on its two threads) in frames/s, at 800x800
 // and 1920x1080 for 100, 1,000 and 10,000 robots.
 //
 // Scenes: N sheep uniformly spread over a square arena whose side grows with sqrt(N) (about
@@ -77,6 +77,20 @@ void jiggle(sim::Snapshot& s, std::int64_t frame) {
   }
 }
 
+// Google Benchmark's CSV output needs the same counters in every row: all of them, 0 where
+// a benchmark has nothing to say.
+struct Counters {
+  double frames_per_s = 0, kib = 0, frames = 0, slowdown = 0;
+};
+void report(benchmark::State& state, const Counters& c) {
+  state.counters["frames_per_s"] = c.frames_per_s;
+  state.counters["KiB"] = c.kib;
+  state.counters["frames"] = c.frames;
+  state.counters["slowdown"] = c.slowdown;
+}
+
+double elapsedRate(double count, double seconds) { return seconds > 0 ? count / seconds : 0.0; }
+
 render::RenderOptions options(const benchmark::State& state) {
   render::RenderOptions o;
   o.width = static_cast<int>(state.range(0));
@@ -97,12 +111,14 @@ void BM_Render(benchmark::State& state) {
   render::Image image;
   renderer.render(s, image);  // first frame pays for shader compilation
   std::int64_t frame = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     jiggle(s, ++frame);
     renderer.render(s, image);
     benchmark::DoNotOptimize(image.rgb.data());
   }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report(state, {elapsedRate(static_cast<double>(state.iterations()), seconds), 0, static_cast<double>(state.iterations()), 0});
 }
 BENCHMARK(BM_Render)->Apply(sizes);
 
@@ -117,12 +133,14 @@ void BM_Encode(benchmark::State& state) {
   }
   std::vector<std::uint8_t> bytes;
   std::size_t k = 0;
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     render::encodePng(frames[k++ % frames.size()], render::PngOptions{}, bytes);
     benchmark::DoNotOptimize(bytes.data());
   }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["KiB"] = static_cast<double>(bytes.size()) / 1024.0;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report(state, {elapsedRate(static_cast<double>(state.iterations()), seconds), static_cast<double>(bytes.size()) / 1024.0,
+                 static_cast<double>(state.iterations()), 0});
 }
 BENCHMARK(BM_Encode)->Apply(sizes);
 
@@ -152,8 +170,11 @@ void BM_Export(benchmark::State& state) {
     exporter->close();
   }
   fs::remove_all(dir);
-  state.counters["frames/s"] =
+  state.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * (frames - 1), benchmark::Counter::kIsRate);
+  state.counters["KiB"] = 0;
+  state.counters["frames"] = static_cast<double>(state.iterations()) * (frames - 1);
+  state.counters["slowdown"] = 0;
 }
 BENCHMARK(BM_Export)->Apply(sizes);
 
@@ -189,9 +210,8 @@ void BM_SwarmRun(benchmark::State& state) {
   const double per_run = seconds / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
   static double plain_seconds = 0.0;  // frames:0 runs first (registration order)
   if (!frames) plain_seconds = per_run;
-  state.counters["frames"] = static_cast<double>(written);
-  state.counters["frames_per_s"] = per_run > 0 ? static_cast<double>(written) / per_run : 0.0;
-  state.counters["slowdown"] = plain_seconds > 0 ? per_run / plain_seconds : 0.0;
+  report(state, {elapsedRate(static_cast<double>(written), per_run), 0, static_cast<double>(written),
+                 plain_seconds > 0 ? per_run / plain_seconds : 0.0});
 }
 BENCHMARK(BM_SwarmRun)->ArgName("frames")->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kSecond)->UseRealTime();
 
