@@ -139,8 +139,10 @@ TEST(ScenarioRegression, MultiShepherdObstaclesSucceedsWithoutAnyRobotEnteringAn
   // Box2D resolves contacts with a few millimetres of slop; anything deeper is a robot in
   // the obstacle (or through the arena wall).
   constexpr double kSlop = 0.02;
+  // Seeds 1-3 (of the ten in the scenario's header, nine succeed; seed 4 takes 2750 s of
+  // simulated time, which would make this test slow under the sanitizers).
   int successes = 0;
-  for (int seed = 1; seed <= 4; ++seed) {
+  for (int seed = 1; seed <= 3; ++seed) {
     const fs::path dir = run("multi-shepherd-obstacles", seed);
     const nlohmann::json summary = summaryOf(dir);
     successes += summary.is_object() && summary.at("outcome") == "success" ? 1 : 0;
@@ -165,7 +167,7 @@ TEST(ScenarioRegression, MultiShepherdObstaclesSucceedsWithoutAnyRobotEnteringAn
     EXPECT_LE(worst, kSlop) << "seed " << seed << ": a robot went " << worst << " m into an obstacle";
     fs::remove_all(dir);
   }
-  EXPECT_GE(successes, 3);
+  EXPECT_GE(successes, 2);
 }
 
 TEST(ScenarioRegression, BitmapMazeFlockIsDrivenThroughTheMaze) {
