@@ -256,6 +256,11 @@ TEST(SweepCli, MpiWithTwoRanks) {
   if (mpiexec.empty() || !fs::exists(mpiexec)) GTEST_SKIP() << "no mpirun found: --mpi not tested";
   const fs::path dir = setUp(kSweep);
   ASSERT_EQ(run(sweepArgs(dir, "local", {"--quiet"}), dir).status, 0);
+  // Under LeakSanitizer, Open MPI's own allocations are suppressed (tests/lsan.supp), which
+  // needs full stacks: the ranks inherit this.
+  if (const char* lsan = std::getenv("LSAN_OPTIONS")) {
+    ::setenv("LSAN_OPTIONS", (std::string(lsan) + ":fast_unwind_on_malloc=0").c_str(), 1);
+  }
   std::vector<std::string> argv{mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", "2",
                                 "--mca", "btl", "self,tcp", "--mca", "btl_tcp_if_include", "lo"};
   for (const std::string& a : sweepArgs(dir, "mpi", {"--mpi"})) argv.push_back(a);
