@@ -2,7 +2,7 @@
 # the three shepherds start apart (centre, top-right, bottom-right), share what they see
 # (one labelling of the union of their views every tick) and surround a flock in an arc
 # formation instead of a line. Compare with paper-40x40 (individual views, line formation).
-# Seeds 1-10 all succeed (311-516 s of simulated time).
+# Seeds 1-10 all succeed (313-516 s of simulated time).
 world:
   size: [40, 40]
   physics_hz: 60

@@ -6,7 +6,7 @@
 # Sheep model scaled by 0.125 m per unit: ra = 0.25 m (above the 0.2 m sheep diameter),
 # rs = 8.1 m (inside the shepherds' vision), and at control_hz 4 the sheep flee at 0.5 m/s
 # while the shepherds cruise at 0.8 m/s.
-# Seeds 1-10 all bring the three flocks in (545-578 s of simulated time).
+# Seeds 1-10 all bring the three flocks in (525-584 s of simulated time).
 # Ten seeds: for s in $(seq 1 10); do herdsim run scenarios/paper-40x40.yaml --seed $s --out runs/paper-$s --quiet; done
 world:
   size: [40, 40]

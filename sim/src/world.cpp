@@ -142,9 +142,10 @@ void World::Impl::physics() {
     for (Robot& robot : robots) {
       robot.wheels = rateLimit(robot.wheels, robot.targets, robot.limits.max_wheel_accel * physics_dt);
       const behaviors::DriveCommand motion = bodyVelocity(robot.wheels, robot.limits.wheel_base);
-      const float angle = robot.body->GetAngle();
+      // The body's rotation already holds cos and sin of its angle (Box2D keeps them current).
+      const b2Rot& q = robot.body->GetTransform().q;
       const float v = static_cast<float>(motion.v);
-      robot.body->SetLinearVelocity({v * std::cos(angle), v * std::sin(angle)});
+      robot.body->SetLinearVelocity({v * q.c, v * q.s});
       robot.body->SetAngularVelocity(static_cast<float>(motion.omega));
     }
     world->Step(static_cast<float>(physics_dt), velocity_iterations, position_iterations);

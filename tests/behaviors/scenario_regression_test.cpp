@@ -139,8 +139,8 @@ TEST(ScenarioRegression, MultiShepherdObstaclesSucceedsWithoutAnyRobotEnteringAn
   // Box2D resolves contacts with a few millimetres of slop; anything deeper is a robot in
   // the obstacle (or through the arena wall).
   constexpr double kSlop = 0.02;
-  // Seeds 1-3 (of the ten in the scenario's header, nine succeed; seed 4 takes 2750 s of
-  // simulated time, which would make this test slow under the sanitizers).
+  // Seeds 1-3 (of the ten in the scenario's header, nine succeed), to keep the test short
+  // under the sanitizers.
   int successes = 0;
   for (int seed = 1; seed <= 3; ++seed) {
     const fs::path dir = run("multi-shepherd-obstacles", seed);

@@ -30,8 +30,9 @@ inline Vec2& operator-=(Vec2& a, Vec2 b) { a.x -= b.x; a.y -= b.y; return a; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 /// z component of the 3-D cross product (positive when b is counter-clockwise of a).
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-/// Euclidean length.
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+/// Euclidean length. sqrt rather than std::hypot: our lengths are metres, far from overflow,
+/// and glibc's hypot costs several times more (4% of a 1,000-sheep tick).
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 /// Squared length.
 inline double norm2(Vec2 a) { return a.x * a.x + a.y * a.y; }
 /// Distance between two points.
