@@ -35,9 +35,12 @@ void World::Impl::sense() {
   for (std::size_t h = 0; h < H; ++h) shepherd_positions[h] = poses[S + h].position();
   const double repulsion = model.metres(model.ra);
   const double detection = model.metres(model.rs);
-  // Cells of about two sheep at uniform density (but no smaller than two bodies or the
-  // repulsion radius): k-nearest queries then search a few rings, radius queries few points.
-  const double spread_cell = S > 0 ? 1.4 * std::sqrt(scenario.world.size.x * scenario.world.size.y / static_cast<double>(S)) : 1.0;
+  // Cells of about half a sheep at uniform density (but no smaller than two bodies or the
+  // repulsion radius): sheep flock, so where they are they are several times denser than
+  // uniform, and k-nearest queries then search a few rings of a few sheep each (cells of two
+  // sheep at uniform density held dozens in a swarm-1000 flock: sensing took 10% longer).
+  // Any cell size gives the same neighbours; this only sets the cost.
+  const double spread_cell = S > 0 ? 0.7 * std::sqrt(scenario.world.size.x * scenario.world.size.y / static_cast<double>(S)) : 1.0;
   sheep_hash.build(sheep_positions, std::max({4.0 * scenario.sheep.robot.radius, repulsion, spread_cell}));
   shepherd_hash.build(shepherd_positions, std::max(detection, 1.0));
 
