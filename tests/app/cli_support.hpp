@@ -12,7 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "../support/files.hpp"
+
 namespace herdsim::test {
+
+using herdsim_test::slurp;
 
 /// What a finished command did.
 struct CliResult {
@@ -24,13 +28,6 @@ struct CliResult {
 inline std::string herdsimBin() {
   const char* bin = std::getenv("HERDSIM_BIN");
   return bin != nullptr ? bin : "herdsim";
-}
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 /// Starts herdsim with `args`, stdout/stderr to files under `dir`; returns the child's pid.

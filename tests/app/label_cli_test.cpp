@@ -16,8 +16,13 @@
 #include "../support/test_png.hpp"
 #include "flockid/grid_labeller.hpp"
 #include "flockid/point_labeller.hpp"
+#include "../support/files.hpp"
 
 namespace {
+
+using herdsim_test::slurp;
+using herdsim_test::spit;
+using herdsim_test::lines;
 
 namespace fs = std::filesystem;
 
@@ -28,18 +33,6 @@ fs::path tempDir() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const fs::path& p, const std::string& bytes) {
-  std::ofstream out(p, std::ios::binary);
-  out << bytes;
 }
 
 std::string shellQuote(const std::string& arg) {
@@ -83,13 +76,6 @@ RunResult runHerdsim(const std::vector<std::string>& args, const fs::path& dir) 
   result.err = slurp(err);
   fs::remove(out);
   fs::remove(err);
-  return result;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> result;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) result.push_back(line);
   return result;
 }
 

@@ -12,8 +12,11 @@
 #include "sim/runner.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/trajectory.hpp"
+#include "../support/files.hpp"
 
 namespace {
+
+using herdsim_test::lines;
 
 using herdsim::test::runHerdsim;
 using herdsim::test::slurp;
@@ -22,13 +25,6 @@ const std::filesystem::path kSource = HERDSIM_SOURCE_DIR;
 
 std::filesystem::path dir() {
   return herdsim::test::freshDir("herdsim-run", ::testing::UnitTest::GetInstance()->current_test_info()->name());
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string line; std::getline(s, line);) out.push_back(line);
-  return out;
 }
 
 std::vector<std::string> split(const std::string& line) {

@@ -41,6 +41,18 @@ std::vector<Vec2> blob(Vec2 c, int n, double r) {
   return at;
 }
 
+// 40 x 40 m at 0.5 m cells with a wall x in [19.5, 20.5) m, y in [0, 30) m.
+OccupancyGrid wallGrid() {
+  OccupancyGrid grid;
+  grid.width = grid.height = 80;
+  grid.cell_size = 0.5;
+  grid.occupied.assign(80 * 80, 0);
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 39; x <= 40; ++x) grid.occupied[static_cast<std::size_t>(y) * 80 + x] = 1;
+  }
+  return grid;
+}
+
 ShepherdObservation shepherdAt(Vec2 p, double theta = 0.0) {
   ShepherdObservation obs;
   obs.pose = {p.x, p.y, theta};
@@ -310,15 +322,8 @@ TEST(ShepherdTeam, ShepherdsWithNoFlockInViewSweepTheArena) {
 }
 
 TEST(ShepherdTeam, PlansAroundStaticObstacles) {
-  // 40 x 40 m at 0.5 m; a wall x in [19.5, 20.5], y in [0, 30] between the shepherd and
-  // its steering point.
-  OccupancyGrid grid;
-  grid.width = grid.height = 80;
-  grid.cell_size = 0.5;
-  grid.occupied.assign(80 * 80, 0);
-  for (int y = 0; y < 60; ++y) {
-    for (int x = 39; x <= 40; ++x) grid.occupied[static_cast<std::size_t>(y) * 80 + x] = 1;
-  }
+  // A wall between the shepherd and its steering point.
+  const OccupancyGrid grid = wallGrid();
   ShepherdParams params;
   ShepherdTeam team(1);
   const std::vector<TrackedFlock> view{makeFlock(0, 0, blob({28, 10}, 8, 1.0))};
@@ -351,14 +356,8 @@ TEST(ShepherdTeam, BlockedTargetsMoveTowardTheFlockUntilFree) {
 }
 
 TEST(ShepherdTeam, DrivesTheFlockAlongARouteWhenAWallHidesTheGoal) {
-  // Wall x in [19.5, 20.5] m, y in [0, 30) m; flock right of it, goal left of it.
-  OccupancyGrid grid;
-  grid.width = grid.height = 80;
-  grid.cell_size = 0.5;
-  grid.occupied.assign(80 * 80, 0);
-  for (int y = 0; y < 60; ++y) {
-    for (int x = 39; x <= 40; ++x) grid.occupied[static_cast<std::size_t>(y) * 80 + x] = 1;
-  }
+  // Flock right of the wall, goal left of it.
+  const OccupancyGrid grid = wallGrid();
   ShepherdParams params;
   ShepherdTeam team(1);
   const Vec2 centre{28, 10};

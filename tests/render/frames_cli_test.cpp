@@ -21,8 +21,11 @@
 
 #include "render/png_io.hpp"
 #include "render/video_writer.hpp"
+#include "../support/files.hpp"
 
 namespace render {
+
+using herdsim_test::slurp;
 namespace {
 
 namespace fs = std::filesystem;
@@ -72,13 +75,6 @@ Child start(const std::vector<std::string>& args, const fs::path& dir) {
     ::_exit(127);
   }
   return {pid, dir};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 int wait(const Child& c) {

@@ -1,4 +1,5 @@
 #include "sim/atomic_file.hpp"
+#include "../support/files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,8 @@
 
 namespace {
 
+using herdsim_test::slurp;
+
 std::filesystem::path tempDir() {
   auto dir = std::filesystem::temp_directory_path() /
              ("herdsim-atomic-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
@@ -14,13 +17,6 @@ std::filesystem::path tempDir() {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(AtomicFile, CommitReplacesOldContents) {

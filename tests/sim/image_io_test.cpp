@@ -11,8 +11,12 @@
 
 #include "../support/test_png.hpp"
 #include "sim/npy.hpp"
+#include "../support/files.hpp"
 
 namespace {
+
+using herdsim_test::slurp;
+using herdsim_test::spit;
 
 using herdsim::test::TestPng;
 using herdsim::test::writeTestPng;
@@ -24,18 +28,6 @@ std::filesystem::path tempDir() {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void spit(const std::filesystem::path& p, const std::string& bytes) {
-  std::ofstream out(p, std::ios::binary);
-  out << bytes;
 }
 
 // The documented conversion, written independently of the reader: exact rational

@@ -14,8 +14,12 @@
 
 #include "sim/scenario_loader.hpp"
 #include "sim/trajectory.hpp"
+#include "../support/files.hpp"
 
 namespace {
+
+using herdsim_test::slurp;
+using herdsim_test::lines;
 
 std::filesystem::path tempDir() {
   auto dir = std::filesystem::temp_directory_path() /
@@ -23,20 +27,6 @@ std::filesystem::path tempDir() {
               ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::remove_all(dir);
   return dir;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string line; std::getline(s, line);) out.push_back(line);
-  return out;
 }
 
 sim::Scenario scenario(std::vector<std::string> overrides = {}) {

@@ -11,7 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "../support/files.hpp"
+
 namespace sweep_test {
+
+using herdsim_test::slurp;
 
 namespace fs = std::filesystem;
 
@@ -23,13 +27,6 @@ inline fs::path tempDir(const std::string& prefix) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-inline std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 inline void writeText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
