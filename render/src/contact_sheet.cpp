@@ -23,6 +23,13 @@ std::vector<std::int64_t> evenlySpaced(std::int64_t total, int count) {
   return out;
 }
 
+namespace {
+// Height of a cell `width` px wide for a frame of `frame_w` x `frame_h`.
+int cellHeight(int frame_w, int frame_h, int width) {
+  return std::max(1, static_cast<int>(std::lround(static_cast<double>(frame_h) * width / frame_w)));
+}
+}  // namespace
+
 Image contactSheet(const std::vector<Image>& frames, const ContactSheetOptions& options) {
   if (frames.empty()) return {};
   const int count = static_cast<int>(frames.size());
@@ -30,7 +37,7 @@ Image contactSheet(const std::vector<Image>& frames, const ContactSheetOptions& 
   const int rows = (count + columns - 1) / columns;
   const Image& first = frames.front();
   const int cell_w = std::min(first.width, options.cell_width);
-  const int cell_h = std::max(1, static_cast<int>(std::lround(static_cast<double>(first.height) * cell_w / first.width)));
+  const int cell_h = cellHeight(first.width, first.height, cell_w);
   const int gap = options.gap;
   Image sheet(columns * cell_w + (columns + 1) * gap, rows * cell_h + (rows + 1) * gap);
   for (std::size_t i = 0; i < sheet.rgb.size(); i += 3) {
@@ -65,8 +72,7 @@ void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, co
       try {
         const Image frame = readPng(frame_files[static_cast<std::size_t>(picked[i])]);
         const int cell_w = std::min(frame.width, options.cell_width);
-        const int cell_h = std::max(1, static_cast<int>(std::lround(static_cast<double>(frame.height) * cell_w / frame.width)));
-        cells[i] = frame.width == cell_w ? frame : resizeArea(frame, cell_w, cell_h);
+        cells[i] = cell_w == frame.width ? frame : resizeArea(frame, cell_w, cellHeight(frame.width, frame.height, cell_w));
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -80,14 +86,9 @@ void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, co
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  // Frames of different sizes cannot share a grid: lay out what the first one's cell holds.
-  for (std::size_t i = 1; i < cells.size(); ++i) {
-    if (cells[i].width != cells[0].width || cells[i].height != cells[0].height)
-      cells[i] = resizeArea(cells[i], cells[0].width, cells[0].height);
-  }
-  ContactSheetOptions layout = options;
-  layout.cell_width = cells[0].width;
-  writePng(out, contactSheet(cells, layout), PngOptions{3, false});
+  // Cell-sized already, so contactSheet only lays them out (it still resizes any frame of
+  // another size to the first one's cell).
+  writePng(out, contactSheet(cells, options), PngOptions{3, false});
 }
 
 }  // namespace render
