@@ -69,7 +69,8 @@ class MetricsWriter final : public TickObserver {
     const auto modes = world.shepherdModes();
     const auto paths = world.shepherdPathLengths();
     for (std::size_t h = 0; h < modes.size(); ++h) {
-      std::snprintf(cells, sizeof cells, ",%s,%.3f", std::string(behaviors::modeName(modes[h])).c_str(), paths[h]);
+      const std::string_view mode = behaviors::modeName(modes[h]);
+      std::snprintf(cells, sizeof cells, ",%.*s,%.3f", static_cast<int>(mode.size()), mode.data(), paths[h]);
       row += cells;
     }
     row += '\n';
