@@ -69,7 +69,7 @@ void addFrameOptions(CLI::App& cmd, FrameArgs& args, bool with_frames_flag) {
       ->check(CLI::Range(1, 1000000000));
   cmd.add_option("--size", args.size, "Frame size WxH in pixels (default: output.frame_size)");
   cmd.add_option("--video", args.video, "Also write an H.264 video (needs ffmpeg: scripts/setup.sh --video)");
-  cmd.add_option("--png-level", args.png_level, "PNG zlib level 0..9 (default: output.png_level)")
+  cmd.add_option("--png-level", args.png_level, "PNG compression level 0..9: 1-3 fast (ISA-L), 4-9 smaller (zlib) (default: output.png_level)")
       ->check(CLI::Range(0, 9));
   cmd.add_option("--trails", args.trails, "Draw each robot's trail over the last N frames")
       ->check(CLI::Range(0, 100000));

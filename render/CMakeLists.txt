@@ -4,6 +4,8 @@
 # first in the link line makes glGetString return NULL and nothing render (FACTS.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# ISA-L's igzip compresses the frames' image data, ~5x faster than zlib at level 1.
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 herdsim_add_library(render
@@ -21,7 +23,7 @@ herdsim_add_library(render
     src/trails.cpp
     src/video_writer.cpp
   DEPS Threads::Threads
-  PRIVATE_DEPS PkgConfig::OSMESA PNG::PNG
+  PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::ISAL PNG::PNG
 )
 target_include_directories(render PUBLIC
   ${PROJECT_SOURCE_DIR}/sim/include

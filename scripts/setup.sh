@@ -11,7 +11,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libbox2d-dev libeigen3-dev libosmesa6-dev libyaml-cpp-dev libpng-dev
+  libbox2d-dev libeigen3-dev libosmesa6-dev libyaml-cpp-dev libpng-dev libisal-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libstb-dev fonts-dejavu-core nlohmann-json3-dev
 )

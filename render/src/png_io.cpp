@@ -1,5 +1,6 @@
 #include "render/png_io.hpp"
 
+#include <isa-l/igzip_lib.h>
 #include <png.h>
 
 #include <cerrno>
@@ -39,6 +40,62 @@ void appendBytes(png_structp png, png_bytep data, png_size_t length) {
   if (!ok) png_error(png, "out of memory");
 }
 void flushNothing(png_structp) {}
+
+bool usesIsal(const PngOptions& options) {
+  return options.level >= 1 && options.level <= ISAL_DEF_MAX_LEVEL && !options.adaptive_filter;
+}
+
+// The zlib stream of an IDAT: every row behind a filter-type byte of 0 (NONE), compressed in
+// one shot by ISA-L. Buffers are per thread and reused: first touch of fresh pages costs more
+// than the compression here (FACTS.md).
+const std::vector<std::uint8_t>& isalIdat(const Image& image, int level) {
+  thread_local std::vector<std::uint8_t> rows, level_buffer, idat;
+  const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;
+  rows.resize((row_bytes + 1) * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* row = rows.data() + (row_bytes + 1) * static_cast<std::size_t>(y);
+    row[0] = 0;
+    std::memcpy(row + 1, image.rgb.data() + row_bytes * static_cast<std::size_t>(y), row_bytes);
+  }
+  const std::size_t level_bytes[] = {0, ISAL_DEF_LVL1_DEFAULT, ISAL_DEF_LVL2_DEFAULT, ISAL_DEF_LVL3_DEFAULT};
+  level_buffer.resize(level_bytes[level]);
+  // Stored blocks bound the output: the input plus 5 bytes per 64 KiB block, and the header.
+  std::size_t capacity = rows.size() + rows.size() / 8192 + 1024;
+  for (;;) {
+    idat.resize(capacity);
+    isal_zstream stream;
+    isal_deflate_stateless_init(&stream);
+    stream.level = static_cast<std::uint32_t>(level);
+    stream.level_buf = level_buffer.data();
+    stream.level_buf_size = static_cast<std::uint32_t>(level_buffer.size());
+    stream.gzip_flag = IGZIP_ZLIB;
+    stream.end_of_stream = 1;
+    stream.flush = NO_FLUSH;
+    stream.next_in = rows.data();
+    stream.avail_in = static_cast<std::uint32_t>(rows.size());
+    stream.next_out = idat.data();
+    stream.avail_out = static_cast<std::uint32_t>(idat.size());
+    const int rc = isal_deflate_stateless(&stream);
+    if (rc == COMP_OK) {
+      idat.resize(stream.total_out);
+      return idat;
+    }
+    if (rc != STATELESS_OVERFLOW) throw std::runtime_error("ISA-L: deflate failed with code " + std::to_string(rc));
+    capacity *= 2;
+  }
+}
+
+// libpng frames the PNG (signature, IHDR, chunk CRCs); the image data is already compressed.
+// IEND is written as a plain chunk because png_write_end insists on IDATs it compressed itself.
+bool encodeCompressed(png_structp png, png_infop info, const Image& image, const std::vector<std::uint8_t>& idat) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat.data(), idat.size());
+  png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+  return true;
+}
 
 bool encodeRows(png_structp png, png_infop info, const Image& image, const PngOptions& options) {
   if (setjmp(png_jmpbuf(png))) return false;
@@ -130,7 +187,9 @@ void encodePng(const Image& image, const PngOptions& options, std::vector<std::u
   } guard{&png, &info};
   if (!png || !info) throw std::runtime_error("libpng: cannot allocate a writer");
   png_set_write_fn(png, &out, appendBytes, flushNothing);
-  if (!encodeRows(png, info, image, options)) throw std::runtime_error(std::string("libpng: ") + state.message);
+  const bool ok = usesIsal(options) ? encodeCompressed(png, info, image, isalIdat(image, options.level))
+                                    : encodeRows(png, info, image, options);
+  if (!ok) throw std::runtime_error(std::string("libpng: ") + state.message);
 }
 
 void writeFileReplacing(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {

@@ -385,6 +385,37 @@ struct Renderer::Impl {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, map->width, map->height, 0, GL_RED, GL_UNSIGNED_BYTE, map->grey.data());
   }
 
+  // Clears the frame: the floor colour over all of it, then the outside colour over up to four
+  // strips around the arena. llvmpipe clears a whole frame tile by tile (~0.1 ms at 800x800)
+  // but draws a scissored clear as a quad, whose cost grows with its area (~1 ms for the
+  // floor at 800x800), so the large area gets the full clear and the thin strips the quads.
+  void clearFrame(const sim::Snapshot& s, const Camera& cam) {
+    const flockid::Vec2 lo = cam.toPixel({0, 0}), hi = cam.toPixel(s.arena_size);
+    const int w = options.width, h = options.height;
+    // Image rows and columns (y down) of the floor: [x0, x1) x [top, bottom).
+    const int x0 = std::clamp(static_cast<int>(std::lround(lo.x)), 0, w);
+    const int x1 = std::clamp(static_cast<int>(std::lround(hi.x)), 0, w);
+    const int top = std::clamp(static_cast<int>(std::lround(hi.y)), 0, h);
+    const int bottom = std::clamp(static_cast<int>(std::lround(lo.y)), 0, h);
+    const bool floor = x1 > x0 && bottom > top;
+    const Rgb first = floor ? kBackground : kOutside;
+    glClearColor(first.r / 255.0f, first.g / 255.0f, first.b / 255.0f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (!floor) return;
+    glClearColor(kOutside.r / 255.0f, kOutside.g / 255.0f, kOutside.b / 255.0f, 1);
+    glEnable(GL_SCISSOR_TEST);
+    const auto strip = [&](int l, int t, int r, int b) {
+      if (r <= l || b <= t) return;
+      glScissor(l, h - b, r - l, b - t);  // GL counts rows from the bottom
+      glClear(GL_COLOR_BUFFER_BIT);
+    };
+    strip(0, 0, w, top);
+    strip(0, bottom, w, h);
+    strip(0, top, x0, bottom);
+    strip(x1, top, w, bottom);
+    glDisable(GL_SCISSOR_TEST);
+  }
+
   // World layers below the polygon fills.
   void addGround(const sim::Snapshot& s, double px) {
     if (s.goal.circle) batch.disc(s.goal.centre, s.goal.radius, colour(kGoal, kGoalAlpha));
@@ -568,21 +599,7 @@ struct Renderer::Impl {
                             static_cast<float>(2 * cam.offset_x / w - 1), static_cast<float>(1 - 2 * cam.offset_y / h)};
     const float screen[4] = {2 / w, -2 / h, -1, 1};
 
-    // The floor is a scissored clear: far cheaper than a frame-sized quad on llvmpipe.
-    glClearColor(kOutside.r / 255.0f, kOutside.g / 255.0f, kOutside.b / 255.0f, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    const flockid::Vec2 lo = cam.toPixel({0, 0}), hi = cam.toPixel(s.arena_size);
-    const int x0 = std::clamp(static_cast<int>(std::lround(lo.x)), 0, options.width);
-    const int x1 = std::clamp(static_cast<int>(std::lround(hi.x)), 0, options.width);
-    const int y0 = std::clamp(static_cast<int>(std::lround(options.height - lo.y)), 0, options.height);
-    const int y1 = std::clamp(static_cast<int>(std::lround(options.height - hi.y)), 0, options.height);
-    if (x1 > x0 && y1 > y0) {
-      glEnable(GL_SCISSOR_TEST);
-      glScissor(x0, y0, x1 - x0, y1 - y0);
-      glClearColor(kBackground.r / 255.0f, kBackground.g / 255.0f, kBackground.b / 255.0f, 1);
-      glClear(GL_COLOR_BUFFER_BIT);
-      glDisable(GL_SCISSOR_TEST);
-    }
+    clearFrame(s, cam);
     glBindVertexArray(vao);
     drawRange(0, ground_end, world, static_cast<float>(px));
     if (!fill_vertices.empty()) {

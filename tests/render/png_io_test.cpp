@@ -36,13 +36,33 @@ class PngIoTest : public ::testing::Test {
 };
 
 TEST_F(PngIoTest, RoundTripsExactlyAtEveryLevelAndFilter) {
-  for (int level : {0, 1, 6, 9})
+  // Levels 1-3 without adaptive filters take the ISA-L path, the others libpng's zlib.
+  for (int level = 0; level <= 9; ++level)
     for (bool adaptive : {false, true}) {
       const Image img = randomImage(37, 23, static_cast<unsigned>(level * 2 + adaptive));
       const fs::path path = dir_ / "a.png";
       writePng(path, img, PngOptions{level, adaptive});
       EXPECT_TRUE(readPng(path) == img) << "level " << level << " adaptive " << adaptive;
     }
+}
+
+TEST_F(PngIoTest, FastLevelsRoundTripLargeNoisyAndFlatImages) {
+  // Noise cannot be compressed (ISA-L must fall back to stored blocks within its output
+  // bound); a flat image with a few marks compresses to a small fraction.
+  Image flat(640, 480);
+  for (auto& b : flat.rgb) b = 200;
+  for (int i = 0; i < 50; ++i) flat.at(i * 7, i * 5)[1] = 10;
+  for (int level = 1; level <= 3; ++level) {
+    const Image noise = randomImage(613, 211, static_cast<unsigned>(level));
+    std::vector<std::uint8_t> bytes;
+    encodePng(noise, PngOptions{level, false}, bytes);
+    writeFileReplacing(dir_ / "n.png", bytes);
+    EXPECT_TRUE(readPng(dir_ / "n.png") == noise) << "level " << level;
+    encodePng(flat, PngOptions{level, false}, bytes);
+    EXPECT_LT(bytes.size(), flat.rgb.size() / 50) << "level " << level;
+    writeFileReplacing(dir_ / "f.png", bytes);
+    EXPECT_TRUE(readPng(dir_ / "f.png") == flat) << "level " << level;
+  }
 }
 
 TEST_F(PngIoTest, HigherLevelsAreNotLarger) {

@@ -1,7 +1,8 @@
 #pragma once
-// PNG encoding and decoding through libpng. Frames are written with fast settings by default
-// (zlib level 1, filter NONE: ~3.6 ms for an 800x800 frame here, against ~19 ms for
-// libpng's defaults, for ~40% more bytes; see FACTS.md).
+// PNG encoding and decoding through libpng. Frames are written with fast settings by default:
+// filter NONE, and the image data compressed by ISA-L's igzip at level 1 (~0.9 ms for an
+// 800x800 frame here, against ~4.5 ms for zlib's level 1 and ~19 ms for libpng's defaults,
+// for 5% more bytes than zlib's level 1; bench/RESULTS.md). libpng writes the chunks.
 
 #include <cstdint>
 #include <filesystem>
@@ -12,8 +13,10 @@
 namespace render {
 
 /// How a PNG is compressed.
+/// Levels 1-3 without adaptive filters compress with ISA-L (its levels 1-3, fast); level 0
+/// (stored rows), levels 4-9 and adaptive filters go through libpng's zlib (smaller, slower).
 struct PngOptions {
-  int level = 1;              ///< zlib compression level 0..9
+  int level = 1;                 ///< compression level 0..9
   bool adaptive_filter = false;  ///< libpng's adaptive row filters (smaller, ~4x slower) instead of NONE
 };
 

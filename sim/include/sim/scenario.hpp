@@ -277,7 +277,7 @@ struct OutputConfig {
   bool frames = false;          ///< render PNG frames
   int every = 1;                ///< control ticks between frames
   Vec2 frame_size{800, 800};    ///< pixels
-  int png_level = 1;            ///< zlib level 0..9
+  int png_level = 1;            ///< 0 stored, 1-3 ISA-L (fast), 4-9 zlib (smaller)
 
   template <class V>
   void describe(V& v) {
@@ -287,7 +287,7 @@ struct OutputConfig {
     v.field("frames", frames, "", "render PNG frames");
     v.field("every", every, "", "control ticks between frames", Limits::range(1, 1e9));
     v.field("frame_size", frame_size, "px", "frame width and height", Limits::range(16, 8192));
-    v.field("png_level", png_level, "", "PNG zlib compression level", Limits::range(0, 9));
+    v.field("png_level", png_level, "", "PNG compression level: 0 stores the rows, 1-3 are ISA-L's fast levels, 4-9 zlib's (smaller, ~5x slower)", Limits::range(0, 9));
   }
 };
 
