@@ -88,7 +88,7 @@ void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, co
   }
   // Cell-sized already, so contactSheet only lays them out (it still resizes any frame of
   // another size to the first one's cell).
-  writePng(out, contactSheet(cells, options), PngOptions{3, false});
+  writePng(out, contactSheet(cells, options), PngOptions{});
 }
 
 }  // namespace render

@@ -42,32 +42,41 @@ Image resizeArea(const Image& src, int width, int height) {
   assert(width > 0 && height > 0 && src.width > 0 && src.height > 0);
   const AxisWeights ax = axisWeights(src.width, width);
   const AxisWeights ay = axisWeights(src.height, height);
-  // Horizontal pass into floats, then vertical pass into bytes.
-  std::vector<float> rows(static_cast<std::size_t>(src.height) * width * 3);
+  // Horizontal pass into floats, then vertical pass into bytes. The float buffer is kept per
+  // thread: first touch of fresh pages cost more than the filtering here (FACTS.md).
+  thread_local std::vector<float> rows;
+  rows.resize(static_cast<std::size_t>(src.height) * width * 3);
+  const std::size_t src_stride = static_cast<std::size_t>(src.width) * 3, row_floats = static_cast<std::size_t>(width) * 3;
   for (int y = 0; y < src.height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      float acc[3] = {0, 0, 0};
-      for (int k = 0; k < ax.count[x]; ++k) {
-        const std::uint8_t* p = src.at(ax.first[x] + k, y);
-        const float w = ax.weights[ax.offset[x] + k];
-        for (int c = 0; c < 3; ++c) acc[c] += w * p[c];
+    const std::uint8_t* in = src.rgb.data() + src_stride * static_cast<std::size_t>(y);
+    float* out = rows.data() + row_floats * static_cast<std::size_t>(y);
+    for (int x = 0; x < width; ++x, out += 3) {
+      const std::uint8_t* p = in + 3 * static_cast<std::size_t>(ax.first[x]);
+      const float* w = ax.weights.data() + ax.offset[x];
+      float r = 0, g = 0, b = 0;
+      for (int k = 0; k < ax.count[x]; ++k, p += 3) {
+        r += w[k] * p[0];
+        g += w[k] * p[1];
+        b += w[k] * p[2];
       }
-      float* out = &rows[(static_cast<std::size_t>(y) * width + x) * 3];
-      for (int c = 0; c < 3; ++c) out[c] = acc[c];
+      out[0] = r;
+      out[1] = g;
+      out[2] = b;
     }
   }
   Image dst(width, height);
+  std::vector<float> acc(row_floats);
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      float acc[3] = {0, 0, 0};
-      for (int k = 0; k < ay.count[y]; ++k) {
-        const float* p = &rows[(static_cast<std::size_t>(ay.first[y] + k) * width + x) * 3];
-        const float w = ay.weights[ay.offset[y] + k];
-        for (int c = 0; c < 3; ++c) acc[c] += w * p[c];
-      }
-      std::uint8_t* out = dst.at(x, y);
-      for (int c = 0; c < 3; ++c) out[c] = static_cast<std::uint8_t>(std::clamp(std::lround(acc[c]), 0L, 255L));
+    std::fill(acc.begin(), acc.end(), 0.0f);
+    for (int k = 0; k < ay.count[y]; ++k) {
+      const float* in = rows.data() + row_floats * static_cast<std::size_t>(ay.first[y] + k);
+      const float w = ay.weights[ay.offset[y] + k];
+      for (std::size_t i = 0; i < row_floats; ++i) acc[i] += w * in[i];
     }
+    std::uint8_t* out = dst.rgb.data() + row_floats * static_cast<std::size_t>(y);
+    // Weights sum to 1, so acc lies in [0, 255] up to rounding error.
+    for (std::size_t i = 0; i < row_floats; ++i)
+      out[i] = static_cast<std::uint8_t>(std::clamp(acc[i] + 0.5f, 0.0f, 255.0f));
   }
   return dst;
 }

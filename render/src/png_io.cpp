@@ -3,11 +3,13 @@
 #include <isa-l/igzip_lib.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -48,7 +50,7 @@ bool usesIsal(const PngOptions& options) {
 // The zlib stream of an IDAT: every row behind a filter-type byte of 0 (NONE), compressed in
 // one shot by ISA-L. Buffers are per thread and reused: first touch of fresh pages costs more
 // than the compression here (FACTS.md).
-const std::vector<std::uint8_t>& isalIdat(const Image& image, int level) {
+std::span<const std::uint8_t> isalIdat(const Image& image, int level) {
   thread_local std::vector<std::uint8_t> rows, level_buffer, idat;
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;
   rows.resize((row_bytes + 1) * static_cast<std::size_t>(image.height));
@@ -60,9 +62,10 @@ const std::vector<std::uint8_t>& isalIdat(const Image& image, int level) {
   const std::size_t level_bytes[] = {0, ISAL_DEF_LVL1_DEFAULT, ISAL_DEF_LVL2_DEFAULT, ISAL_DEF_LVL3_DEFAULT};
   level_buffer.resize(level_bytes[level]);
   // Stored blocks bound the output: the input plus 5 bytes per 64 KiB block, and the header.
+  // The buffer only grows (resizing it down and up again would zero it every frame).
   std::size_t capacity = rows.size() + rows.size() / 8192 + 1024;
   for (;;) {
-    idat.resize(capacity);
+    if (idat.size() < capacity) idat.resize(capacity);
     isal_zstream stream;
     isal_deflate_stateless_init(&stream);
     stream.level = static_cast<std::uint32_t>(level);
@@ -76,18 +79,15 @@ const std::vector<std::uint8_t>& isalIdat(const Image& image, int level) {
     stream.next_out = idat.data();
     stream.avail_out = static_cast<std::uint32_t>(idat.size());
     const int rc = isal_deflate_stateless(&stream);
-    if (rc == COMP_OK) {
-      idat.resize(stream.total_out);
-      return idat;
-    }
+    if (rc == COMP_OK) return {idat.data(), stream.total_out};
     if (rc != STATELESS_OVERFLOW) throw std::runtime_error("ISA-L: deflate failed with code " + std::to_string(rc));
-    capacity *= 2;
+    capacity = 2 * std::max(capacity, idat.size());
   }
 }
 
 // libpng frames the PNG (signature, IHDR, chunk CRCs); the image data is already compressed.
 // IEND is written as a plain chunk because png_write_end insists on IDATs it compressed itself.
-bool encodeCompressed(png_structp png, png_infop info, const Image& image, const std::vector<std::uint8_t>& idat) {
+bool encodeCompressed(png_structp png, png_infop info, const Image& image, std::span<const std::uint8_t> idat) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
