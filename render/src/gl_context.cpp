@@ -44,8 +44,6 @@ GlContext::GlContext(int width, int height)
                              std::to_string(height) + " buffer");
   }
   current_context = this;
-  // Row 0 of the buffer is the top of the image, as PNG wants it.
-  OSMesaPixelStore(OSMESA_Y_UP, 0);
   const std::string version = glString(GL_VERSION);
   if (version.empty()) {
     OSMesaDestroyContext(ctx);
@@ -67,7 +65,6 @@ GlContext::~GlContext() {
 void GlContext::makeCurrent() {
   if (current_context == this) return;
   OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_);
-  OSMesaPixelStore(OSMESA_Y_UP, 0);
   current_context = this;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// An OSMesa off-screen OpenGL 4.5 core context drawing into a caller-owned RGBA buffer.
+// An OSMesa off-screen OpenGL 4.5 core context. OSMesa needs a colour buffer of its own to make
+// the context current; frames are read back with glReadPixels instead (see renderer.cpp).
 
 #include <cstdint>
 #include <string>
@@ -20,8 +21,6 @@ class GlContext {
 
   /// Makes this context current on the calling thread (cheap when it already is).
   void makeCurrent();
-  /// RGBA pixels, top row first, valid after glFinish().
-  const std::uint8_t* pixels() const { return buffer_.data(); }
   int width() const { return width_; }
   int height() const { return height_; }
   /// "OpenGL <version>, <renderer>" as the driver reports them.

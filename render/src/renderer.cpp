@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +24,11 @@ namespace {
 enum Kind : int { kDisc = 0, kRing = 1, kBox = 2, kBoxRing = 3, kTriangle = 4, kGlyph = 5, kMap = 6 };
 constexpr int kKinds = 7;
 constexpr int kRingSegments = 96;  // quads per ring strip (see the vertex shader)
+// Pixels a quad reaches beyond its shape. Coverage falls to zero half a pixel outside the
+// edge (see the fragment shader), so pixel centres farther out shade nothing: 0.75 keeps
+// that fringe with room for rounding, and every pixel shaded beyond it is wasted (a 1.5 px
+// sheep disc drew a 6x6 quad with a margin of 1.5, a 4.5x4.5 one with 0.75).
+constexpr const char* kAaMargin = "0.75";
 
 // One instance of the shared quad: 16 floats, matching the vertex attributes below.
 struct Instance {
@@ -55,7 +61,7 @@ void main() {
   // disc: a large circle would otherwise shade every pixel inside it. Outer vertices sit on
   // the circumscribed polygon of the band's outer edge, inner ones on its inner edge.
   int k = gl_VertexID / 2;
-  float band = a_shape.z + 1.5 * u_pixel;
+  float band = a_shape.z + AA_MARGIN * u_pixel;
   float angle = 6.28318530718 * float(k) / float(RING_SEGMENTS);
   float radius = (gl_VertexID & 1) != 0 ? (a_geom.z + band) / cos(3.14159265359 / float(RING_SEGMENTS))
                                         : max(a_geom.z - band, 0.0);
@@ -63,7 +69,7 @@ void main() {
 #else
   // Shapes cut by distance get a margin so the anti-aliased edge fits inside the quad;
   // box outlines also reach half their line width (a_shape.z) beyond their edge.
-  float margin = (kind == 5 || kind == 6) ? 0.0 : 1.5 * u_pixel;
+  float margin = (kind == 5 || kind == 6) ? 0.0 : AA_MARGIN * u_pixel;
   if (kind == 3) margin += a_shape.z;
   vec2 local = corner * (a_geom.zw + margin);
 #endif
@@ -306,7 +312,8 @@ struct Renderer::Impl {
     for (int kind = 0; kind < kKinds; ++kind) {
       ShapeProgram& p = programs[kind];
       p.id = linkProgram(kVertexShader, kFragmentShader, "#version 450 core\n#define KIND " + std::to_string(kind) +
-                                 "\n#define RING_SEGMENTS " + std::to_string(kRingSegments) + "\n");
+                                 "\n#define RING_SEGMENTS " + std::to_string(kRingSegments) +
+                                 "\n#define AA_MARGIN " + kAaMargin + "\n");
       p.transform = glGetUniformLocation(p.id, "u_transform");
       p.pixel = glGetUniformLocation(p.id, "u_pixel");
       glUseProgram(p.id);
@@ -406,7 +413,7 @@ struct Renderer::Impl {
     glEnable(GL_SCISSOR_TEST);
     const auto strip = [&](int l, int t, int r, int b) {
       if (r <= l || b <= t) return;
-      glScissor(l, h - b, r - l, b - t);  // GL counts rows from the bottom
+      glScissor(l, t, r - l, b - t);  // image rows are GL's window rows (the frame is drawn flipped)
       glClear(GL_COLOR_BUFFER_BIT);
     };
     strip(0, 0, w, top);
@@ -594,10 +601,11 @@ struct Renderer::Impl {
     }
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), batch.items.data());
 
+    // Image row 0 (the top) goes to GL's window row 0 (the bottom): ndc y = 2 * image y / h - 1.
     const float w = static_cast<float>(options.width), h = static_cast<float>(options.height);
-    const float world[4] = {static_cast<float>(2 * cam.pixels_per_metre / w), static_cast<float>(2 * cam.pixels_per_metre / h),
-                            static_cast<float>(2 * cam.offset_x / w - 1), static_cast<float>(1 - 2 * cam.offset_y / h)};
-    const float screen[4] = {2 / w, -2 / h, -1, 1};
+    const float world[4] = {static_cast<float>(2 * cam.pixels_per_metre / w), static_cast<float>(-2 * cam.pixels_per_metre / h),
+                            static_cast<float>(2 * cam.offset_x / w - 1), static_cast<float>(2 * cam.offset_y / h - 1)};
+    const float screen[4] = {2 / w, 2 / h, -1, -1};
 
     clearFrame(s, cam);
     glBindVertexArray(vao);
@@ -616,20 +624,15 @@ struct Renderer::Impl {
     }
     drawRange(ground_end, world_end, world, static_cast<float>(px));
     drawRange(world_end, batch.items.size(), screen, 1.0f);
-    glFinish();
+    // Packed RGB straight from the framebuffer: one pass, where OSMesa's copy into its RGBA
+    // buffer at glFinish and our RGBA-to-RGB pass were two (~0.4 ms per 800x800 frame).
+    // The frame is drawn upside down (see the transforms above), so GL's bottom row, which
+    // glReadPixels returns first, is the top of the image, as PNG wants it.
+    if (out.width != options.width || out.height != options.height) out = Image(options.width, options.height);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, options.width, options.height, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data());
     if (const GLenum err = glGetError(); err != GL_NO_ERROR)
       throw std::runtime_error("render: OpenGL error " + std::to_string(err) + " while drawing");
-
-    // RGBA (top row first, OSMESA_Y_UP = 0) to packed RGB.
-    if (out.width != options.width || out.height != options.height) out = Image(options.width, options.height);
-    const std::uint8_t* src = context.pixels();
-    std::uint8_t* dst = out.rgb.data();
-    const std::size_t n = static_cast<std::size_t>(options.width) * options.height;
-    for (std::size_t i = 0; i < n; ++i) {
-      dst[3 * i] = src[4 * i];
-      dst[3 * i + 1] = src[4 * i + 1];
-      dst[3 * i + 2] = src[4 * i + 2];
-    }
   }
 
   // Draws instances [first, last) in order, one instanced call per run of equal kind.
