@@ -38,6 +38,7 @@ void SpatialHash::build(std::span<const flockid::Vec2> points, double cell_size)
     start_.assign(1, 0);
     order_.clear();
     cell_of_.clear();
+    slot_points_.clear();
     return;
   }
   double max_x = points[0].x, max_y = points[0].y;
@@ -82,6 +83,8 @@ void SpatialHash::build(std::span<const flockid::Vec2> points, double cell_size)
     order_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of_[i])]++)] =
         static_cast<std::int32_t>(i);
   }
+  slot_points_.resize(n);
+  for (std::size_t slot = 0; slot < n; ++slot) slot_points_[slot] = points[static_cast<std::size_t>(order_[slot])];
 }
 
 void SpatialHash::withinRadius(flockid::Vec2 centre, double radius, std::int32_t exclude,
@@ -98,26 +101,21 @@ void SpatialHash::kNearest(flockid::Vec2 centre, int k, std::int32_t exclude,
   out.clear();
   if (k <= 0 || points_.empty()) return;
   const std::size_t want = static_cast<std::size_t>(k);
-  auto& heap = heap_;  // max-heap under `closer`: the worst kept hit on top
-  heap.clear();
+  // Candidates from the rings searched so far, cut back to the best `want` after each ring
+  // by a selection (linear) rather than kept in a heap: a heap costs a few log-k sifts per
+  // improvement, and most points of a dense flock improve on an early, loose k-th best.
+  auto& candidates = scratch_;
+  candidates.clear();
+  HashHit kth{-1, std::numeric_limits<double>::infinity()};  // k-th best so far (none yet)
   const int cx = cellX(centre.x), cy = cellY(centre.y);
   auto visit = [&](int x, int y) {
     const std::size_t c = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x);
     for (std::int32_t slot = start_[c], end = start_[c + 1]; slot < end; ++slot) {
-      const std::int32_t i = order_[static_cast<std::size_t>(slot)];
-      if (i == exclude) continue;
-      const double dx = points_[static_cast<std::size_t>(i)].x - centre.x;
-      const double dy = points_[static_cast<std::size_t>(i)].y - centre.y;
-      const HashHit hit{i, dx * dx + dy * dy};
-      if (heap.size() == want && hit.distance2 > heap.front().distance2) continue;  // common case
-      if (heap.size() < want) {
-        heap.push_back(hit);
-        std::push_heap(heap.begin(), heap.end(), closer);
-      } else if (closer(hit, heap.front())) {
-        std::pop_heap(heap.begin(), heap.end(), closer);
-        heap.back() = hit;
-        std::push_heap(heap.begin(), heap.end(), closer);
-      }
+      const flockid::Vec2 p = slot_points_[static_cast<std::size_t>(slot)];
+      const double dx = p.x - centre.x, dy = p.y - centre.y;
+      const HashHit hit{order_[static_cast<std::size_t>(slot)], dx * dx + dy * dy};
+      if (hit.distance2 > kth.distance2 || hit.index == exclude) continue;
+      if (closer(hit, kth)) candidates.push_back(hit);
     }
   };
   const double slack = 1e-9 * cell_;  // floor() rounding at cell borders
@@ -132,6 +130,12 @@ void SpatialHash::kNearest(flockid::Vec2 centre, int k, std::int32_t exclude,
         if (cx + r < nx_) visit(cx + r, y);
       }
     }
+    if (candidates.size() >= want) {
+      std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(want - 1),
+                       candidates.end(), closer);
+      candidates.resize(want);
+      kth = candidates.back();
+    }
     // Distance from `centre` to the nearest cell not yet searched.
     double bound = std::numeric_limits<double>::infinity();
     if (cx - r > 0) bound = std::min(bound, centre.x - (min_x_ + (cx - r) * cell_));
@@ -140,9 +144,9 @@ void SpatialHash::kNearest(flockid::Vec2 centre, int k, std::int32_t exclude,
     if (cy + r < ny_ - 1) bound = std::min(bound, min_y_ + (cy + r + 1) * cell_ - centre.y);
     if (bound == std::numeric_limits<double>::infinity()) break;  // whole grid searched
     bound = std::max(0.0, bound - slack);
-    if (heap.size() == want && heap.front().distance2 < bound * bound) break;
+    if (candidates.size() == want && kth.distance2 < bound * bound) break;
   }
-  out.assign(heap.begin(), heap.end());
+  out.assign(candidates.begin(), candidates.end());
   std::sort(out.begin(), out.end(), closer);
 }
 

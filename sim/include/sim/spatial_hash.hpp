@@ -58,7 +58,8 @@ class SpatialHash {
   std::vector<std::int32_t> start_;   // per cell: first slot in order_, size nx*ny+1
   std::vector<std::int32_t> order_;   // point indices grouped by cell
   std::vector<std::int32_t> cell_of_; // per point: its cell
-  mutable std::vector<HashHit> heap_;
+  std::vector<flockid::Vec2> slot_points_;  // points in order_'s order, read without indirection
+  mutable std::vector<HashHit> scratch_;    // kNearest() candidates
   std::vector<std::int32_t> fill_;  // build(): next free slot per cell
 };
 
@@ -71,11 +72,10 @@ void SpatialHash::forEachWithin(flockid::Vec2 centre, double radius, F&& f) cons
   for (int cy = y0; cy <= y1; ++cy) {
     const std::int32_t* row = start_.data() + static_cast<std::ptrdiff_t>(cy) * nx_;
     for (std::int32_t slot = row[x0], end = row[x1 + 1]; slot < end; ++slot) {
-      const std::int32_t i = order_[static_cast<std::size_t>(slot)];
-      const double dx = points_[static_cast<std::size_t>(i)].x - centre.x;
-      const double dy = points_[static_cast<std::size_t>(i)].y - centre.y;
+      const flockid::Vec2 p = slot_points_[static_cast<std::size_t>(slot)];
+      const double dx = p.x - centre.x, dy = p.y - centre.y;
       const double d2 = dx * dx + dy * dy;
-      if (d2 <= r2) f(i, d2);
+      if (d2 <= r2) f(order_[static_cast<std::size_t>(slot)], d2);
     }
   }
 }
