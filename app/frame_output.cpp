@@ -1,5 +1,6 @@
 #include "frame_output.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -19,7 +20,11 @@ class FrameObserver : public sim::TickObserver {
 
   void begin(const sim::World& world, const std::filesystem::path& out_dir) override {
     const double fps = scenario_.world.control_hz / every_;
-    exporter_ = std::make_unique<render::FrameExporter>(frameExportOptions(scenario_, args_, out_dir, fps));
+    render::FrameExportOptions options = frameExportOptions(scenario_, args_, out_dir, fps);
+    // A frame now and one at every later tick that is a multiple of `every_`, up to the time
+    // limit (fewer when the goal ends the run).
+    options.expected_frames = 1 + std::max<std::int64_t>(world.tickLimit() / every_ - world.tick() / every_, 0);
+    exporter_ = std::make_unique<render::FrameExporter>(std::move(options));
     if (!quiet_) {
       const auto& o = exporter_->renderOptions();
       std::fprintf(stderr, "herdsim: frames %dx%d every %d ticks with %s\n", o.width, o.height, every_,

@@ -70,9 +70,7 @@ void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, co
   auto work = [&] {
     for (std::size_t i = next++; i < picked.size(); i = next++) {
       try {
-        const Image frame = readPng(frame_files[static_cast<std::size_t>(picked[i])]);
-        const int cell_w = std::min(frame.width, options.cell_width);
-        cells[i] = cell_w == frame.width ? frame : resizeArea(frame, cell_w, cellHeight(frame.width, frame.height, cell_w));
+        cells[i] = contactSheetCell(readPng(frame_files[static_cast<std::size_t>(picked[i])]), options);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -86,9 +84,19 @@ void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, co
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+  writeContactSheetOfCells(cells, out, options);
+}
+
+void writeContactSheetOfCells(const std::vector<Image>& cells, const std::filesystem::path& out,
+                              const ContactSheetOptions& options) {
   // Cell-sized already, so contactSheet only lays them out (it still resizes any frame of
   // another size to the first one's cell).
   writePng(out, contactSheet(cells, options), PngOptions{});
+}
+
+Image contactSheetCell(const Image& frame, const ContactSheetOptions& options) {
+  const int cell_w = std::min(frame.width, options.cell_width);
+  return cell_w == frame.width ? frame : resizeArea(frame, cell_w, cellHeight(frame.width, frame.height, cell_w));
 }
 
 }  // namespace render

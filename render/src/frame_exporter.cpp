@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <future>
 #include <stdexcept>
@@ -25,6 +26,11 @@ FrameExporter::FrameExporter(FrameExportOptions options) : options_(std::move(op
     if (ec) throw std::runtime_error((options_.dir / "frames").string() + ": cannot create: " + ec.message());
   }
   if (options_.trail_length >= 2) trails_ = std::make_unique<Trails>(options_.trail_length);
+  if (options_.write_frames && options_.overview && options_.expected_frames > 0) {
+    const ContactSheetOptions& layout = options_.overview_layout;
+    overview_picks_ = evenlySpaced(options_.expected_frames, layout.columns * layout.rows);
+    overview_cells_.resize(overview_picks_.size());
+  }
   // The OSMesa context is made, used and destroyed on the render thread; wait until it
   // exists (or could not be made) so that errors surface here.
   {
@@ -163,6 +169,10 @@ void FrameExporter::encodeLoop() {
       if (options_.write_frames) {
         encodePng(job.image, options_.png, bytes);
         writeFileReplacing(framePath(job.index), bytes);
+        const auto pick = std::lower_bound(overview_picks_.begin(), overview_picks_.end(), job.index);
+        if (pick != overview_picks_.end() && *pick == job.index)
+          overview_cells_[static_cast<std::size_t>(pick - overview_picks_.begin())] =
+              contactSheetCell(job.image, options_.overview_layout);
       }
       if (video_) video_->write(job.image);
     } catch (...) {
@@ -194,10 +204,14 @@ void FrameExporter::close() {
     video_.reset();
   }
   if (options_.write_frames && options_.overview && next_index_ > 0) {
-    std::vector<std::filesystem::path> files;
-    for (std::int64_t i = 0; i < next_index_; ++i) files.push_back(framePath(i));
     const double start = threadSeconds();
-    writeContactSheet(files, overviewPath(), options_.overview_layout);
+    if (next_index_ == options_.expected_frames) {
+      writeContactSheetOfCells(overview_cells_, overviewPath(), options_.overview_layout);
+    } else {
+      std::vector<std::filesystem::path> files;
+      for (std::int64_t i = 0; i < next_index_; ++i) files.push_back(framePath(i));
+      writeContactSheet(files, overviewPath(), options_.overview_layout);
+    }
     overview_seconds_ = threadSeconds() - start;
   }
 }

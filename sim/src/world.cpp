@@ -182,6 +182,7 @@ void World::Impl::updateState() {
 
 const Scenario& World::scenario() const { return impl_->scenario; }
 std::int64_t World::tick() const { return impl_->tick; }
+std::int64_t World::tickLimit() const { return impl_->tick_limit; }
 double World::time() const { return static_cast<double>(impl_->tick) / impl_->scenario.world.control_hz; }
 int World::sheepCount() const { return impl_->sheep_count; }
 int World::shepherdCount() const { return impl_->shepherd_count; }

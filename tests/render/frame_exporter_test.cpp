@@ -68,6 +68,35 @@ TEST_F(FrameExporterTest, WritesEveryFrameInOrderUnderBackPressure) {
   EXPECT_EQ(overview.height, 4 * 120 + 5 * 4);
 }
 
+// The overview laid out from cells kept during the run (the expected number of frames came)
+// or read back from the files (another number came) is the sheet of the frames on disk.
+TEST_F(FrameExporterTest, OverviewFromKeptCellsEqualsOneReadBackFromTheFrames) {
+  const int n = 37;
+  for (std::int64_t expected : {static_cast<std::int64_t>(n), static_cast<std::int64_t>(n + 9)}) {
+    FrameExportOptions o;
+    o.dir = dir_;
+    o.render.width = 120;
+    o.render.height = 90;
+    o.overview_layout.cell_width = 50;  // downscaled cells
+    o.expected_frames = expected;
+    {
+      FrameExporter exporter(o);
+      for (int k = 0; k < n; ++k) exporter.add(frameSnapshot(k));
+    }
+    std::vector<fs::path> files;
+    for (int k = 0; k < n; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06d.png", k);
+      files.push_back(dir_ / "frames" / name);
+    }
+    writeContactSheet(files, dir_ / "reference.png", o.overview_layout);
+    const Image overview = readPng(dir_ / "overview.png");
+    EXPECT_EQ(overview.width, 4 * 50 + 5 * 4) << "expected " << expected;
+    EXPECT_TRUE(overview == readPng(dir_ / "reference.png")) << "expected " << expected;
+    fs::remove_all(dir_);
+  }
+}
+
 TEST_F(FrameExporterTest, DestructorFlushesWithoutClose) {
   FrameExportOptions o;
   o.dir = dir_;

@@ -26,10 +26,18 @@ std::vector<std::int64_t> evenlySpaced(std::int64_t total, int count);
 /// An empty list gives an empty image.
 Image contactSheet(const std::vector<Image>& frames, const ContactSheetOptions& options = {});
 
+/// `frame` as one cell of a sheet: downscaled to options.cell_width (never enlarged).
+Image contactSheetCell(const Image& frame, const ContactSheetOptions& options = {});
+
 /// Reads evenly spaced PNGs among `frame_files` (in order), builds their sheet and writes
 /// it to `out` (temp file + rename). Does nothing when `frame_files` is empty. Throws
 /// std::runtime_error if a frame cannot be read or the sheet cannot be written.
 void writeContactSheet(const std::vector<std::filesystem::path>& frame_files, const std::filesystem::path& out,
                        const ContactSheetOptions& options = {});
+
+/// Writes the sheet of `cells` (each from contactSheetCell(), in order) to `out`: the same
+/// file writeContactSheet() makes from the frames the cells were made of.
+void writeContactSheetOfCells(const std::vector<Image>& cells, const std::filesystem::path& out,
+                              const ContactSheetOptions& options = {});
 
 }  // namespace render

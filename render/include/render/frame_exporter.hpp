@@ -40,6 +40,11 @@ struct FrameExportOptions {
   double video_fps = 10.0;             ///< frames/s of the video (control_hz / every)
   bool overview = true;                ///< write dir/overview.png at close()
   ContactSheetOptions overview_layout; ///< grid of the overview
+  /// Frames the caller will add if it runs to its end (0: unknown). The encoder then keeps
+  /// the overview's cells of those frames as it writes them, and close() lays them out
+  /// instead of reading the frames back from disk (when another number of frames came, it
+  /// reads them back as without the hint: the overview is the same either way).
+  std::int64_t expected_frames = 0;
 };
 
 /// Renders snapshots and writes them as numbered PNG frames (and optionally a video).
@@ -100,6 +105,8 @@ class FrameExporter {
   std::deque<sim::Snapshot> snapshots_;  // waiting for the renderer
   std::deque<Job> queue_;                // rendered, waiting for the encoder
   std::vector<Image> spare_;             // encoded images, reused by the next render
+  std::vector<std::int64_t> overview_picks_;  // frames of the overview if expected_frames come
+  std::vector<Image> overview_cells_;         // their cells (encoder thread until close())
   bool stopping_ = false;                // no more snapshots: the render thread drains and ends
   bool rendered_all_ = false;            // the render thread ended: the encoder drains and ends
   bool closed_ = false;

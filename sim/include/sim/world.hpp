@@ -122,6 +122,8 @@ class World {
   const Scenario& scenario() const;
   /// Control ticks completed.
   std::int64_t tick() const;
+  /// The tick at which run.time_limit ends the run (if the goal does not end it first).
+  std::int64_t tickLimit() const;
   /// s, simulated time: tick() / control_hz.
   double time() const;
   /// Number of sheep (robots 0..S-1).
