@@ -20,6 +20,7 @@ double threadSeconds() {
 
 FrameExporter::FrameExporter(FrameExportOptions options) : options_(std::move(options)) {
   if (options_.queue_capacity < 1) options_.queue_capacity = 1;
+  if (options_.snapshot_capacity < 1) options_.snapshot_capacity = 1;
   if (options_.write_frames) {
     std::error_code ec;
     std::filesystem::create_directories(options_.dir / "frames", ec);
@@ -32,20 +33,29 @@ FrameExporter::FrameExporter(FrameExportOptions options) : options_(std::move(op
     overview_cells_.resize(overview_picks_.size());
   }
   // The OSMesa context is made, used and destroyed on the render thread; wait until it
-  // exists (or could not be made) so that errors surface here.
+  // exists (or could not be made) so that errors surface here, but not for the shaders.
   {
     std::promise<std::string> made;
     std::future<std::string> info = made.get_future();
     renderer_ = std::thread([this, made = std::move(made)]() mutable {
       std::unique_ptr<Renderer> renderer;
+      bool told = false;
       try {
-        renderer = std::make_unique<Renderer>(options_.render);
+        renderer = std::make_unique<Renderer>(options_.render, [&](const std::string& gl_info) {
+          made.set_value(gl_info);
+          told = true;
+        });
       } catch (...) {
-        made.set_exception(std::current_exception());
-        return;
+        if (!told) {
+          made.set_exception(std::current_exception());
+          return;
+        }
+        fail(std::current_exception());
       }
-      made.set_value(renderer->glInfo());
-      renderLoop(*renderer);
+      if (renderer) renderLoop(*renderer);
+      std::lock_guard lock(mutex_);
+      rendered_all_ = true;
+      changed_.notify_all();
     });
     try {
       gl_info_ = info.get();
@@ -107,7 +117,7 @@ void FrameExporter::add(sim::Snapshot snapshot) {
   {
     std::unique_lock lock(mutex_);
     // Back-pressure: wait for room rather than drop the frame.
-    changed_.wait(lock, [this] { return snapshots_.size() < options_.queue_capacity || error_; });
+    changed_.wait(lock, [this] { return snapshots_.size() < options_.snapshot_capacity || error_; });
     if (error_) std::rethrow_exception(error_);
     snapshots_.push_back(std::move(snapshot));
   }
@@ -147,9 +157,6 @@ void FrameExporter::renderLoop(Renderer& renderer) {
     queue_.push_back(std::move(job));
     changed_.notify_all();
   }
-  std::lock_guard lock(mutex_);
-  rendered_all_ = true;
-  changed_.notify_all();
 }
 
 void FrameExporter::encodeLoop() {

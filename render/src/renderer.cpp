@@ -302,13 +302,14 @@ struct Renderer::Impl {
   std::vector<float> fill_vertices;
   Image image;
 
-  explicit Impl(const RenderOptions& o)
+  Impl(const RenderOptions& o, const std::function<void(const std::string&)>& context_ready)
       : options(o),
         context(o.width, o.height),
         font(o.font, std::clamp(static_cast<int>(std::lround(o.height / 48.0)), 11, 64)) {
     unit = std::max(1.0, std::min(o.width, o.height) / 800.0);
     if (o.status_line || o.scale_bar) bar_height = font.ascent() + font.descent() + static_cast<int>(std::lround(8 * unit));
     if (bar_height >= o.height) throw std::runtime_error("render: frame too small for the status bar");
+    if (context_ready) context_ready(context.info());
     for (int kind = 0; kind < kKinds; ++kind) {
       ShapeProgram& p = programs[kind];
       p.id = linkProgram(kVertexShader, kFragmentShader, "#version 450 core\n#define KIND " + std::to_string(kind) +
@@ -654,7 +655,9 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options, nullptr)) {}
+Renderer::Renderer(const RenderOptions& options, const std::function<void(const std::string&)>& context_ready)
+    : impl_(std::make_unique<Impl>(options, context_ready)) {}
 Renderer::~Renderer() = default;
 
 void Renderer::render(const sim::Snapshot& snapshot, Image& out, const Trails* trails) {

@@ -43,6 +43,7 @@ TEST_F(FrameExporterTest, WritesEveryFrameInOrderUnderBackPressure) {
   o.render.width = 160;
   o.render.height = 120;
   o.queue_capacity = 1;          // the producer blocks on almost every frame
+  o.snapshot_capacity = 1;
   o.png = PngOptions{9, true};   // slow encoder
   const int n = 23;
   {
@@ -148,6 +149,36 @@ TEST_F(FrameExporterTest, EncoderErrorsReachTheCaller) {
     EXPECT_NE(std::string(e.what()).find("frame_0000"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(thrown);
+}
+
+// The constructor returns before the shaders compile, but a font that cannot be read or a
+// frame too small for the status bar still fail in it, naming the reason.
+TEST_F(FrameExporterTest, RendererSetUpErrorsFailTheConstructor) {
+  FrameExportOptions o;
+  o.dir = dir_;
+  o.render.font = "/nonexistent/font.ttf";
+  try {
+    FrameExporter exporter(o);
+    FAIL() << "no error for a missing font";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/font.ttf"), std::string::npos) << e.what();
+  }
+  o.render = RenderOptions{};
+  o.render.width = 16;
+  o.render.height = 16;
+  try {
+    FrameExporter exporter(o);
+    FAIL() << "no error for a 16x16 frame";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("too small"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Renderer, ContextReadyComesBeforeTheFirstFrame) {
+  std::string told;
+  Renderer renderer(RenderOptions{}, [&](const std::string& info) { told = info; });
+  EXPECT_EQ(told, renderer.glInfo());
+  EXPECT_NE(told.find("OpenGL"), std::string::npos);
 }
 
 TEST_F(FrameExporterTest, UnwritableDirectoryFailsAtOnce) {

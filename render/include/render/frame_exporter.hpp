@@ -34,7 +34,11 @@ struct FrameExportOptions {
   RenderOptions render;                ///< frame size and overlays
   PngOptions png;                      ///< PNG compression (level 1, filter NONE by default)
   bool write_frames = true;            ///< write PNG frames (and the overview)
-  std::size_t queue_capacity = 4;      ///< snapshots waiting for the renderer, and frames for the encoder, >= 1
+  std::size_t queue_capacity = 4;      ///< rendered frames waiting for the encoder, >= 1
+  /// Snapshots waiting for the renderer, >= 1: enough to cover the renderer's start-up (its
+  /// shaders compile on the render thread, ~70 ms with the first frame's) without stalling
+  /// the simulation; about 50 KiB each for 1,000 robots.
+  std::size_t snapshot_capacity = 16;
   int trail_length = 0;                ///< frames of trail per robot (0: no trails)
   std::filesystem::path video;         ///< H.264 video to write through ffmpeg (empty: none)
   double video_fps = 10.0;             ///< frames/s of the video (control_hz / every)
@@ -52,7 +56,9 @@ class FrameExporter {
  public:
   /// Creates dir/frames, the render thread with its renderer (OSMesa context) and the
   /// encoder thread, and starts ffmpeg when a video is asked for. Throws std::runtime_error
-  /// when any of that fails (the renderer's error when no context can be made).
+  /// when any of that fails (the renderer's error when no context can be made or the font
+  /// cannot be read). Returns once the context exists; the shaders compile on the render
+  /// thread meanwhile (a failure there surfaces from add() or close()).
   explicit FrameExporter(FrameExportOptions options);
   /// Calls close(); errors there are printed to stderr, since destructors must not throw.
   ~FrameExporter();

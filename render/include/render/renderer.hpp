@@ -12,6 +12,7 @@
 // line and scale bar) above the world.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +52,9 @@ class Renderer {
   /// Creates the context, compiles the shaders and rasterises the font. Throws
   /// std::runtime_error with the reason if any of that fails (no OSMesa context, missing font).
   explicit Renderer(const RenderOptions& options = {});
+  /// The same, calling `context_ready` with glInfo() as soon as the context and the font
+  /// exist, before the shaders compile (which takes longer than both).
+  Renderer(const RenderOptions& options, const std::function<void(const std::string&)>& context_ready);
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
