@@ -4,10 +4,12 @@
 // summary.json says "interrupted" (exit status 128 + signal). A second signal while the
 // outputs are being finished is acknowledged and otherwise ignored; a third exits at once
 // (the outputs still hold only whole rows and records, and summary.json is never truncated).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -28,6 +30,7 @@ void registerRun(CLI::App& app, int& exit_code) {
     std::string seed;
     std::vector<std::string> sets;
     bool quiet = false;
+    int threads = 0;
     FrameArgs frames;
   };
   auto args = std::make_shared<Args>();
@@ -36,6 +39,9 @@ void registerRun(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", args->seed, "Seed of every random draw (same as --set run.seed=S)");
   cmd->add_option("--set", args->sets, "Override a key: --set sheep.count=200 (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
+  cmd->add_option("--threads", args->threads,
+                  "Threads that share the sense phase (default: one per core, less one with frames); results do not depend on it")
+      ->check(CLI::Range(1, 256));
   addFrameOptions(*cmd, args->frames, true);
   cmd->callback([args, &exit_code] {
     std::vector<std::string> overrides = args->sets;
@@ -59,7 +65,12 @@ void registerRun(CLI::App& app, int& exit_code) {
     sim::StopSignals signals;
     options.stop = &signals.flag();
     sim::Runner runner(world, options);
-    if (auto frames = makeFrameObserver(scenario, args->frames, args->quiet)) runner.addObserver(std::move(frames));
+    auto frames = makeFrameObserver(scenario, args->frames, args->quiet);
+    // By default the sense phase takes every core, less the one the frame renderer and
+    // encoder keep busy (measured on swarm-1000 at 2 cores: sharing it made runs slower).
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    world.setSenseThreads(args->threads > 0 ? args->threads : std::max(1, frames ? cores - 1 : cores));
+    if (frames) runner.addObserver(std::move(frames));
     const sim::RunResult result = runner.run();
     if (!args->quiet) {
       std::fprintf(stderr, "herdsim: %s after %.2f s simulated (%lld ticks, %.2f s wall); outputs in %s\n",

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "world_impl.hpp"
 
@@ -23,6 +24,10 @@ double rayCircle(flockid::Vec2 origin, flockid::Vec2 dir, flockid::Vec2 centre, 
   const double t = -b - std::sqrt(disc);
   return (t >= 0.0 && t < best) ? t : best;
 }
+
+// Fewer robots than this sense on one thread whatever setSenseThreads() asked for: starting a thread
+// costs more than their queries.
+constexpr std::size_t kMinRobotsToSplitSense = 256;
 
 }  // namespace
 
@@ -46,28 +51,104 @@ void World::Impl::sense() {
 
   // Neighbours: the n_nearest nearest sheep, and every sheep within the repulsion radius
   // when that holds more; shepherds within the detection radius. Only the Strömbom model
-  // uses them; wandering sheep get empty lists.
+  // uses them; wandering sheep get empty lists. Sheep [begin, end) into `neighbours` and
+  // `shepherds`, one list each, in order.
+  const int k = model.n_nearest;
+  const bool with_neighbours = scenario.sheep.behavior == behaviors::SheepBehavior::Strombom;
+  const auto sheepBlock = [&](std::size_t begin, std::size_t end, SeenLists& neighbours, SeenLists& shepherds,
+                              std::vector<HashHit>& found) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!with_neighbours) {
+        neighbours.close();
+        shepherds.close();
+        continue;
+      }
+      const auto self = static_cast<std::int32_t>(i);
+      sheep_hash.kNearest(sheep_positions[i], k, self, found);
+      if (static_cast<int>(found.size()) == k && found.back().distance2 <= repulsion * repulsion)
+        sheep_hash.withinRadius(sheep_positions[i], repulsion, self, found);
+      for (const HashHit& hit : found)
+        neighbours.items.push_back({hit.index, sheep_positions[static_cast<std::size_t>(hit.index)], std::sqrt(hit.distance2)});
+      neighbours.close();
+      shepherd_hash.withinRadius(sheep_positions[i], detection, -1, found);
+      for (const HashHit& hit : found)
+        shepherds.items.push_back({hit.index, shepherd_positions[static_cast<std::size_t>(hit.index)], std::sqrt(hit.distance2)});
+      shepherds.close();
+    }
+  };
+
+  // Rangers of robots [begin, end): each writes only its own slice of `ranges` and draws
+  // only from its own sense_rng.
+  const double sheep_radius = scenario.sheep.robot.radius, shepherd_radius = scenario.shepherds.robot.radius;
+  const auto rangerBlock = [&](std::size_t begin, std::size_t end, std::vector<flockid::Circle>& near) {
+    for (std::size_t r = begin; r < end; ++r) {
+      Robot& robot = robots[r];
+      const RangerConfig& rc = *robot.ranger;
+      if (rc.rays <= 0) continue;
+      double* out = ranges.data() + range_offsets[r];
+      const flockid::Vec2 origin = poses[r].position();
+      const double reach = rc.max_range;
+      // Robots whose body reaches into the ranger's disc, as circles.
+      near.clear();
+      const auto self_sheep = robot.sheep ? static_cast<std::int32_t>(r) : -1;
+      const auto self_shepherd = robot.sheep ? -1 : static_cast<std::int32_t>(r - S);
+      sheep_hash.forEachWithin(origin, reach + sheep_radius, [&](std::int32_t i, double) {
+        if (i != self_sheep) near.push_back({sheep_positions[static_cast<std::size_t>(i)], sheep_radius});
+      });
+      shepherd_hash.forEachWithin(origin, reach + shepherd_radius, [&](std::int32_t i, double) {
+        if (i != self_shepherd) near.push_back({shepherd_positions[static_cast<std::size_t>(i)], shepherd_radius});
+      });
+      const b2Vec2 origin_b2{static_cast<float>(origin.x), static_cast<float>(origin.y)};
+      const bool near_static = statics.anyNear(origin_b2, static_cast<float>(reach));
+      // Ray directions by repeated rotation: one sin/cos pair per robot instead of per ray.
+      const auto n = static_cast<std::size_t>(rc.rays);
+      const double first = poses[r].theta - rc.fov / 2 + rc.fov * 0.5 / static_cast<double>(n);
+      const double step = rc.fov / static_cast<double>(n);
+      flockid::Vec2 dir{std::cos(first), std::sin(first)};
+      const double cs = std::cos(step), sn = std::sin(step);
+      for (std::size_t i = 0; i < n; ++i) {
+        double best = reach;
+        if (near_static)
+          best = statics.rayCast(origin_b2, {static_cast<float>(dir.x), static_cast<float>(dir.y)}, reach);
+        for (const flockid::Circle& c : near) best = rayCircle(origin, dir, c.centre, c.radius, best);
+        if (best < reach && rc.noise > 0.0) best = std::clamp(best + robot.sense_rng.normal(0.0, rc.noise), 0.0, reach);
+        out[i] = best;
+        dir = {dir.x * cs - dir.y * sn, dir.x * sn + dir.y * cs};
+      }
+    }
+  };
+
+  // The sheep's lists and the rangers, split into sense_threads contiguous blocks when that is
+  // worth starting threads (~30 us each): this thread takes the first block, a helper each
+  // other one, into lists of its own appended in block order, so the result is the same as
+  // one thread's. The hashes, poses and static geometry are only read meanwhile.
   sheep_neighbours.clear(S);
   sheep_shepherds.clear(S);
-  const int k = model.n_nearest;
-  const bool neighbours = scenario.sheep.behavior == behaviors::SheepBehavior::Strombom;
-  for (std::size_t i = 0; i < S; ++i) {
-    if (!neighbours) {
-      sheep_neighbours.close();
-      sheep_shepherds.close();
-      continue;
+  const std::size_t blocks =
+      robots.size() >= kMinRobotsToSplitSense ? static_cast<std::size_t>(std::max(sense_threads, 1)) : 1;
+  if (blocks == 1) {
+    sheepBlock(0, S, sheep_neighbours, sheep_shepherds, hits);
+    rangerBlock(0, robots.size(), candidates);
+  } else {
+    const auto cut = [&](std::size_t n, std::size_t b) { return n * b / blocks; };
+    helpers.resize(blocks - 1);
+    std::vector<std::thread> threads;
+    for (std::size_t b = 1; b < blocks; ++b) {
+      SenseHelper& h = helpers[b - 1];
+      h.neighbours.clear(cut(S, b + 1) - cut(S, b));
+      h.shepherds.clear(cut(S, b + 1) - cut(S, b));
+      threads.emplace_back([&, b, helper = &h] {
+        sheepBlock(cut(S, b), cut(S, b + 1), helper->neighbours, helper->shepherds, helper->hits);
+        rangerBlock(cut(robots.size(), b), cut(robots.size(), b + 1), helper->candidates);
+      });
     }
-    const auto self = static_cast<std::int32_t>(i);
-    sheep_hash.kNearest(sheep_positions[i], k, self, hits);
-    if (static_cast<int>(hits.size()) == k && hits.back().distance2 <= repulsion * repulsion)
-      sheep_hash.withinRadius(sheep_positions[i], repulsion, self, hits);
-    for (const HashHit& hit : hits)
-      sheep_neighbours.items.push_back({hit.index, sheep_positions[static_cast<std::size_t>(hit.index)], std::sqrt(hit.distance2)});
-    sheep_neighbours.close();
-    shepherd_hash.withinRadius(sheep_positions[i], detection, -1, hits);
-    for (const HashHit& hit : hits)
-      sheep_shepherds.items.push_back({hit.index, shepherd_positions[static_cast<std::size_t>(hit.index)], std::sqrt(hit.distance2)});
-    sheep_shepherds.close();
+    sheepBlock(0, cut(S, 1), sheep_neighbours, sheep_shepherds, hits);
+    rangerBlock(0, cut(robots.size(), 1), candidates);
+    for (std::thread& t : threads) t.join();
+    for (const SenseHelper& h : helpers) {
+      sheep_neighbours.append(h.neighbours);
+      sheep_shepherds.append(h.shepherds);
+    }
   }
 
   // Vision: true distance decides what is within the radius; the reported position and
@@ -95,43 +176,6 @@ void World::Impl::sense() {
     shepherd_shepherds.close();
   }
 
-  // Rangers.
-  const double sheep_radius = scenario.sheep.robot.radius, shepherd_radius = scenario.shepherds.robot.radius;
-  for (std::size_t r = 0; r < robots.size(); ++r) {
-    Robot& robot = robots[r];
-    const RangerConfig& rc = *robot.ranger;
-    if (rc.rays <= 0) continue;
-    double* out = ranges.data() + range_offsets[r];
-    const flockid::Vec2 origin = poses[r].position();
-    const double reach = rc.max_range;
-    // Robots whose body reaches into the ranger's disc, as circles.
-    candidates.clear();
-    const auto self_sheep = robot.sheep ? static_cast<std::int32_t>(r) : -1;
-    const auto self_shepherd = robot.sheep ? -1 : static_cast<std::int32_t>(r - S);
-    sheep_hash.forEachWithin(origin, reach + sheep_radius, [&](std::int32_t i, double) {
-      if (i != self_sheep) candidates.push_back({sheep_positions[static_cast<std::size_t>(i)], sheep_radius});
-    });
-    shepherd_hash.forEachWithin(origin, reach + shepherd_radius, [&](std::int32_t i, double) {
-      if (i != self_shepherd) candidates.push_back({shepherd_positions[static_cast<std::size_t>(i)], shepherd_radius});
-    });
-    const b2Vec2 origin_b2{static_cast<float>(origin.x), static_cast<float>(origin.y)};
-    const bool near_static = statics.anyNear(origin_b2, static_cast<float>(reach));
-    // Ray directions by repeated rotation: one sin/cos pair per robot instead of per ray.
-    const auto n = static_cast<std::size_t>(rc.rays);
-    const double first = poses[r].theta - rc.fov / 2 + rc.fov * 0.5 / static_cast<double>(n);
-    const double step = rc.fov / static_cast<double>(n);
-    flockid::Vec2 dir{std::cos(first), std::sin(first)};
-    const double cs = std::cos(step), sn = std::sin(step);
-    for (std::size_t i = 0; i < n; ++i) {
-      double best = reach;
-      if (near_static)
-        best = statics.rayCast(origin_b2, {static_cast<float>(dir.x), static_cast<float>(dir.y)}, reach);
-      for (const flockid::Circle& c : candidates) best = rayCircle(origin, dir, c.centre, c.radius, best);
-      if (best < reach && rc.noise > 0.0) best = std::clamp(best + robot.sense_rng.normal(0.0, rc.noise), 0.0, reach);
-      out[i] = best;
-      dir = {dir.x * cs - dir.y * sn, dir.x * sn + dir.y * cs};
-    }
-  }
 }
 
 }  // namespace sim

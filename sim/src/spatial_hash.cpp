@@ -104,7 +104,7 @@ void SpatialHash::kNearest(flockid::Vec2 centre, int k, std::int32_t exclude,
   // Candidates from the rings searched so far, cut back to the best `want` after each ring
   // by a selection (linear) rather than kept in a heap: a heap costs a few log-k sifts per
   // improvement, and most points of a dense flock improve on an early, loose k-th best.
-  auto& candidates = scratch_;
+  thread_local std::vector<HashHit> candidates;  // per thread: queries may run concurrently
   candidates.clear();
   HashHit kth{-1, std::numeric_limits<double>::infinity()};  // k-th best so far (none yet)
   const int cx = cellX(centre.x), cy = cellY(centre.y);

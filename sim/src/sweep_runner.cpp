@@ -147,6 +147,9 @@ SweepCommand herdsimRunCommand(fs::path exe, bool frames) {
     }
     argv.push_back("--set");
     argv.push_back(frames ? "output.frames=true" : "output.frames=false");
+    // The sweep already fills the cores with runs.
+    argv.push_back("--threads");
+    argv.push_back("1");
     argv.push_back("--quiet");
     return argv;
   };

@@ -2,6 +2,7 @@
 
 #include "sim/world.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cassert>
 #include <chrono>
@@ -183,6 +184,7 @@ void World::Impl::updateState() {
 const Scenario& World::scenario() const { return impl_->scenario; }
 std::int64_t World::tick() const { return impl_->tick; }
 std::int64_t World::tickLimit() const { return impl_->tick_limit; }
+void World::setSenseThreads(int threads) { impl_->sense_threads = std::max(threads, 1); }
 double World::time() const { return static_cast<double>(impl_->tick) / impl_->scenario.world.control_hz; }
 int World::sheepCount() const { return impl_->sheep_count; }
 int World::shepherdCount() const { return impl_->shepherd_count; }

@@ -47,6 +47,12 @@ struct SeenLists {
     offsets.reserve(robots + 1);
   }
   void close() { offsets.push_back(items.size()); }
+  /// Appends the lists of `more` after these (as if they had been closed here).
+  void append(const SeenLists& more) {
+    const std::size_t base = items.size();
+    items.insert(items.end(), more.items.begin(), more.items.end());
+    for (std::size_t i = 1; i < more.offsets.size(); ++i) offsets.push_back(base + more.offsets[i]);
+  }
   std::span<const behaviors::Seen> of(std::size_t i) const {
     return {items.data() + offsets[i], offsets[i + 1] - offsets[i]};
   }
@@ -90,6 +96,14 @@ struct World::Impl {
   SeenLists shepherd_shepherds;           // per shepherd: other shepherds in vision
   std::vector<HashHit> hits;              // scratch
   std::vector<flockid::Circle> candidates; // scratch: robots near a ranger
+  int sense_threads = 1;  // World::setSenseThreads()
+  // The sense phase's helper threads (sense_threads > 1): their lists and scratch.
+  struct SenseHelper {
+    SeenLists neighbours, shepherds;
+    std::vector<HashHit> hits;
+    std::vector<flockid::Circle> candidates;
+  };
+  std::vector<SenseHelper> helpers;
 
   // Identify phase.
   std::vector<behaviors::FlockIdentifier> identifiers;  // one per view

@@ -265,6 +265,54 @@ TEST(Determinism, SameSeedSameStatesDifferentSeedDifferentStates) {
   }
 }
 
+// The sense phase split over threads gives exactly what one thread gives: the same
+// neighbour and shepherd lists, the same (noisy) ranger readings, the same trajectory.
+TEST(Determinism, SenseThreadsDoNotChangeResults) {
+  Scenario s = testing::smallArena({});
+  s.world.size = {30.0, 30.0};
+  s.sheep.count = 400;  // above the size at which the sense phase splits
+  s.sheep.placement.type = PlacementType::Uniform;
+  s.sheep.placement.min = {1.0, 1.0};
+  s.sheep.placement.max = {29.0, 29.0};
+  s.sheep.behavior = behaviors::SheepBehavior::Strombom;
+  s.sheep.ranger.rays = 8;
+  s.sheep.ranger.noise = 0.02;
+  s.shepherds.count = 3;
+  s.shepherds.behavior = behaviors::ShepherdBehavior::Herd;
+  s.shepherds.vision_noise = 0.05;
+  s.shepherds.ranger.rays = 8;
+  ObstacleConfig box;
+  box.centre = {15.0, 15.0};
+  box.size = {2.0, 1.0};
+  s.world.obstacles = {box};
+  const auto same = [](std::span<const behaviors::Seen> a, std::span<const behaviors::Seen> b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a[i].id != b[i].id || a[i].position != b[i].position || a[i].distance != b[i].distance) return false;
+    return true;
+  };
+  World one(s), two(s), three(s);
+  two.setSenseThreads(2);
+  three.setSenseThreads(3);
+  for (int t = 0; t < 30; ++t) {
+    one.controlTick();
+    two.controlTick();
+    three.controlTick();
+    ASSERT_EQ(one.stateHash(), two.stateHash()) << "tick " << t;
+    ASSERT_EQ(one.stateHash(), three.stateHash()) << "tick " << t;
+  }
+  for (int i = 0; i < s.sheep.count; ++i) {
+    EXPECT_TRUE(same(one.neighbours(i), two.neighbours(i))) << "sheep " << i;
+    EXPECT_TRUE(same(one.neighbours(i), three.neighbours(i))) << "sheep " << i;
+  }
+  for (int r = 0; r < s.sheep.count + s.shepherds.count; ++r) {
+    const auto a = one.rangerScan(r).ranges, b = three.rangerScan(r).ranges;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << "robot " << r << " ray " << k;
+  }
+  EXPECT_FALSE(one.neighbours(0).empty());
+}
+
 TEST(Snapshot, DescribesTheWorld) {
   Scenario s = testing::smallArena({{3.0, 3.0}, {18.0, 18.0}});
   ObstacleConfig disc;

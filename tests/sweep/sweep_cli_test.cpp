@@ -241,7 +241,7 @@ TEST(SweepCli, DryRunPrintsThePlanAndRunsNothing) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("4 points x 3 seeds = 12 runs"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("p0003: goal.radius=3, sheep.count=4"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("--set goal.radius=1 --set sheep.count=3 --set output.frames=false --quiet"), std::string::npos)
+  EXPECT_NE(r.out.find("--set goal.radius=1 --set sheep.count=3 --set output.frames=false --threads 1 --quiet"), std::string::npos)
       << r.out;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }

@@ -21,7 +21,8 @@ struct HashHit {
   friend bool operator==(const HashHit&, const HashHit&) = default;
 };
 
-/// Uniform-grid bucketing of 2D points for radius and k-nearest queries.
+/// Uniform-grid bucketing of 2D points for radius and k-nearest queries. The const queries
+/// may run concurrently from several threads (between builds).
 class SpatialHash {
  public:
   /// Rebuilds the grid over `points` (kept by reference until the next build) with square
@@ -59,7 +60,6 @@ class SpatialHash {
   std::vector<std::int32_t> order_;   // point indices grouped by cell
   std::vector<std::int32_t> cell_of_; // per point: its cell
   std::vector<flockid::Vec2> slot_points_;  // points in order_'s order, read without indirection
-  mutable std::vector<HashHit> scratch_;    // kNearest() candidates
   std::vector<std::int32_t> fill_;  // build(): next free slot per cell
 };
 
