@@ -5,7 +5,7 @@
 //
 // Bar (issue 4): >= 10x real time single-threaded (counter rtf; rtf_cpu uses process CPU
 // time, which is what one core does on a shared machine). Also with flockid.method=exact,
-// for comparison.
+// for comparison, and with the sense phase split over two threads (rtf_cpu then counts both).
 
 #include <benchmark/benchmark.h>
 
@@ -24,10 +24,11 @@ double cpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void swarm(benchmark::State& state, std::vector<std::string> overrides) {
+void swarm(benchmark::State& state, std::vector<std::string> overrides, int sense_threads = 1) {
   const sim::Scenario scenario =
       sim::loadScenario(std::string(HERDSIM_SOURCE_DIR) + "/scenarios/swarm-1000.yaml", overrides);
   sim::World world(scenario);
+  world.setSenseThreads(sense_threads);
   double sense = 0, identify = 0, behave = 0, physics = 0, total = 0;
   double calls = 0;
   const double cpu_start = cpuSeconds();
@@ -61,10 +62,13 @@ void swarm(benchmark::State& state, std::vector<std::string> overrides) {
 
 void BM_Swarm1000(benchmark::State& state) { swarm(state, {}); }
 void BM_Swarm1000Exact(benchmark::State& state) { swarm(state, {"flockid.method=exact"}); }
+// The sense phase on both cores, as `herdsim run` does by default without frames.
+void BM_Swarm1000SenseThreads2(benchmark::State& state) { swarm(state, {}, 2); }
 
 // 600 ticks = 300 s of simulated time from the start: collecting, lining up and driving.
 BENCHMARK(BM_Swarm1000)->Iterations(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Swarm1000Exact)->Iterations(600)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Swarm1000SenseThreads2)->Iterations(600)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -3,7 +3,7 @@
 // thread only hands over a snapshot; a render thread (which owns the OSMesa context) draws
 // it; an encoder thread PNG-encodes and writes it. Simulating, rendering and encoding
 // overlap on two cores, and the simulation thread never waits for a draw (on swarm-1000 a
-// frame costs about as much CPU to render and encode as a tick costs to simulate). Both
+// frame costs ~6 ms of CPU to render and encode, a tick ~7 ms to simulate). Both
 // queues are bounded and block the stage before them when full: no frame is ever dropped. Frames go to DIR/frames/frame_000000.png, ... (temp file +
 // rename, so only complete PNGs ever carry the name); close() writes DIR/overview.png.
 
