@@ -222,25 +222,34 @@ TEST(Identify, IndividualAndSharedViews) {
   EXPECT_EQ(snap.shepherds.size(), 2u);
 }
 
-/// Hash after `ticks` ticks of a scenario with every source of randomness on.
-std::vector<std::uint64_t> hashes(std::uint64_t seed, int ticks, behaviors::SheepBehavior sheep,
-                                  behaviors::ShepherdBehavior shepherds) {
+/// A square arena of side `side` with every source of randomness on: `sheep` sheep spread
+/// uniformly, rangers with noise, noisy vision, and a box in the middle for the rangers.
+Scenario everyNoise(double side, int sheep, int shepherds, behaviors::SheepBehavior sheep_behavior,
+                    behaviors::ShepherdBehavior shepherd_behavior) {
   Scenario s = testing::smallArena({});
-  s.sheep.count = 80;
+  s.world.size = {side, side};
+  s.sheep.count = sheep;
   s.sheep.placement.type = PlacementType::Uniform;
   s.sheep.placement.min = {1.0, 1.0};
-  s.sheep.placement.max = {19.0, 19.0};
-  s.sheep.behavior = sheep;
+  s.sheep.placement.max = {side - 1.0, side - 1.0};
+  s.sheep.behavior = sheep_behavior;
   s.sheep.ranger.rays = 8;
   s.sheep.ranger.noise = 0.02;
-  s.shepherds.count = 2;
-  s.shepherds.behavior = shepherds;
+  s.shepherds.count = shepherds;
+  s.shepherds.behavior = shepherd_behavior;
   s.shepherds.vision_noise = 0.05;
   s.shepherds.ranger.rays = 8;
   ObstacleConfig box;
-  box.centre = {10.0, 10.0};
+  box.centre = {side / 2, side / 2};
   box.size = {2.0, 1.0};
   s.world.obstacles = {box};
+  return s;
+}
+
+/// Hash after `ticks` ticks of a scenario with every source of randomness on.
+std::vector<std::uint64_t> hashes(std::uint64_t seed, int ticks, behaviors::SheepBehavior sheep,
+                                  behaviors::ShepherdBehavior shepherds) {
+  Scenario s = everyNoise(20.0, 80, 2, sheep, shepherds);
   s.run.seed = seed;
   World world(s);
   std::vector<std::uint64_t> out;
@@ -268,23 +277,8 @@ TEST(Determinism, SameSeedSameStatesDifferentSeedDifferentStates) {
 // The sense phase split over threads gives exactly what one thread gives: the same
 // neighbour and shepherd lists, the same (noisy) ranger readings, the same trajectory.
 TEST(Determinism, SenseThreadsDoNotChangeResults) {
-  Scenario s = testing::smallArena({});
-  s.world.size = {30.0, 30.0};
-  s.sheep.count = 400;  // above the size at which the sense phase splits
-  s.sheep.placement.type = PlacementType::Uniform;
-  s.sheep.placement.min = {1.0, 1.0};
-  s.sheep.placement.max = {29.0, 29.0};
-  s.sheep.behavior = behaviors::SheepBehavior::Strombom;
-  s.sheep.ranger.rays = 8;
-  s.sheep.ranger.noise = 0.02;
-  s.shepherds.count = 3;
-  s.shepherds.behavior = behaviors::ShepherdBehavior::Herd;
-  s.shepherds.vision_noise = 0.05;
-  s.shepherds.ranger.rays = 8;
-  ObstacleConfig box;
-  box.centre = {15.0, 15.0};
-  box.size = {2.0, 1.0};
-  s.world.obstacles = {box};
+  // 400 sheep: above the size at which the sense phase splits.
+  const Scenario s = everyNoise(30.0, 400, 3, behaviors::SheepBehavior::Strombom, behaviors::ShepherdBehavior::Herd);
   const auto same = [](std::span<const behaviors::Seen> a, std::span<const behaviors::Seen> b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
