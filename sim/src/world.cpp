@@ -47,6 +47,9 @@ World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
   // Continuous collision made crowded steps ~9x slower (FACTS.md); robots move ~1-2 cm per
   // step against radii of decimetres and walls a metre thick, so nothing tunnels without it.
   w.world->SetContinuousPhysics(false);
+  // Robots are driven by velocity and nothing applies forces, so there are none to clear
+  // after each step (that loop over every body was ~1% of swarm-1000's tick).
+  w.world->SetAutoClearForces(false);
   buildArena(*w.world, s, w.snapshot_obstacles, w.snapshot_map);
   w.statics.build(*w.world);
 
