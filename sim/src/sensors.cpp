@@ -25,8 +25,8 @@ double rayCircle(flockid::Vec2 origin, flockid::Vec2 dir, flockid::Vec2 centre, 
   return (t >= 0.0 && t < best) ? t : best;
 }
 
-// Fewer robots than this sense on one thread whatever setSenseThreads() asked for: starting a thread
-// costs more than their queries.
+// Fewer robots than this sense on one thread whatever setSenseThreads() asked for:
+// starting a thread costs more than their queries.
 constexpr std::size_t kMinRobotsToSplitSense = 256;
 
 }  // namespace
@@ -118,10 +118,10 @@ void World::Impl::sense() {
     }
   };
 
-  // The sheep's lists and the rangers, split into sense_threads contiguous blocks when that is
-  // worth starting threads (~30 us each): this thread takes the first block, a helper each
-  // other one, into lists of its own appended in block order, so the result is the same as
-  // one thread's. The hashes, poses and static geometry are only read meanwhile.
+  // The sheep's lists and the rangers, split into sense_threads contiguous blocks when that
+  // is worth starting threads (~30 us each): this thread takes the first block, a helper
+  // each other one, into lists of its own appended in block order, so the result is the
+  // same as one thread's. The hashes, poses and static geometry are only read meanwhile.
   sheep_neighbours.clear(S);
   sheep_shepherds.clear(S);
   const std::size_t blocks =
