@@ -122,7 +122,7 @@ void BM_Render(benchmark::State& state) {
 }
 BENCHMARK(BM_Render)->Apply(sizes);
 
-// Encode only: PNG (zlib level 1, filter NONE) of a rendered frame into memory.
+// Encode only: PNG (the default: level 1, ISA-L, filter NONE) of a rendered frame into memory.
 void BM_Encode(benchmark::State& state) {
   render::Renderer renderer(options(state));
   sim::Snapshot s = makeSwarm(static_cast<int>(state.range(2)));

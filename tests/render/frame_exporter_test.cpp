@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+#include <thread>
 
 #include "render/png_io.hpp"
 #include "test_scene.hpp"
@@ -69,9 +71,10 @@ TEST_F(FrameExporterTest, WritesEveryFrameInOrderUnderBackPressure) {
   EXPECT_EQ(overview.height, 4 * 120 + 5 * 4);
 }
 
-// The overview laid out from cells kept during the run (the expected number of frames came)
-// or read back from the files (another number came) is the sheet of the frames on disk.
-TEST_F(FrameExporterTest, OverviewFromKeptCellsEqualsOneReadBackFromTheFrames) {
+// With the expected number of frames the overview is laid out from cells kept as the frames
+// were written; with another number it is read back from the files. To tell the two apart,
+// frame 0 is overwritten on disk before close(): only the read-back sheet shows the change.
+TEST_F(FrameExporterTest, OverviewFromKeptCellsOnlyWhenTheExpectedFramesCame) {
   const int n = 37;
   for (std::int64_t expected : {static_cast<std::int64_t>(n), static_cast<std::int64_t>(n + 9)}) {
     FrameExportOptions o;
@@ -80,20 +83,32 @@ TEST_F(FrameExporterTest, OverviewFromKeptCellsEqualsOneReadBackFromTheFrames) {
     o.render.height = 90;
     o.overview_layout.cell_width = 50;  // downscaled cells
     o.expected_frames = expected;
-    {
-      FrameExporter exporter(o);
-      for (int k = 0; k < n; ++k) exporter.add(frameSnapshot(k));
-    }
     std::vector<fs::path> files;
     for (int k = 0; k < n; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06d.png", k);
       files.push_back(dir_ / "frames" / name);
     }
-    writeContactSheet(files, dir_ / "reference.png", o.overview_layout);
+    const Image black(o.render.width, o.render.height);
+    {
+      FrameExporter exporter(o);
+      for (int k = 0; k < n; ++k) exporter.add(frameSnapshot(k));
+      // The encoder works in order: once the last frame is on disk, frame 0's cell is kept.
+      for (int wait = 0; wait < 3000 && !fs::exists(files.back()); ++wait)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      ASSERT_TRUE(fs::exists(files.back()));
+      writePng(files.front(), black);
+      exporter.close();
+    }
     const Image overview = readPng(dir_ / "overview.png");
     EXPECT_EQ(overview.width, 4 * 50 + 5 * 4) << "expected " << expected;
-    EXPECT_TRUE(overview == readPng(dir_ / "reference.png")) << "expected " << expected;
+    writeContactSheet(files, dir_ / "from_disk.png", o.overview_layout);
+    Renderer reference(o.render);
+    writePng(files.front(), reference.render(frameSnapshot(0)));
+    writeContactSheet(files, dir_ / "as_rendered.png", o.overview_layout);
+    const bool kept = expected == n;
+    EXPECT_EQ(overview == readPng(dir_ / "as_rendered.png"), kept) << "expected " << expected;
+    EXPECT_EQ(overview == readPng(dir_ / "from_disk.png"), !kept) << "expected " << expected;
     fs::remove_all(dir_);
   }
 }
@@ -174,7 +189,7 @@ TEST_F(FrameExporterTest, RendererSetUpErrorsFailTheConstructor) {
   }
 }
 
-TEST(Renderer, ContextReadyComesBeforeTheFirstFrame) {
+TEST(Renderer, ContextReadyReportsTheGlInfo) {
   std::string told;
   Renderer renderer(RenderOptions{}, [&](const std::string& info) { told = info; });
   EXPECT_EQ(told, renderer.glInfo());

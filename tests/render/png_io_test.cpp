@@ -46,6 +46,40 @@ TEST_F(PngIoTest, RoundTripsExactlyAtEveryLevelAndFilter) {
     }
 }
 
+// Levels 1-3 are not libpng's own zlib output: the same image through libpng at zlib
+// level 1 with filter NONE gives other bytes (and the same pixels).
+TEST_F(PngIoTest, FastLevelsAreCompressedByIsaL) {
+  Image img(120, 80);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) img.at(x, y)[0] = static_cast<std::uint8_t>((x / 10 + y / 10) * 20);
+  std::vector<std::uint8_t> fast;
+  encodePng(img, PngOptions{1, false}, fast);
+  std::vector<std::uint8_t> zlib;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  ASSERT_TRUE(png && info);
+  png_set_write_fn(
+      png, &zlib,
+      [](png_structp p, png_bytep data, png_size_t n) {
+        auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(p));
+        out->insert(out->end(), data, data + n);
+      },
+      nullptr);
+  png_set_IHDR(png, info, img.width, img.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_write_info(png, info);
+  for (int y = 0; y < img.height; ++y) png_write_row(png, img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  EXPECT_NE(fast, zlib);
+  writeFileReplacing(dir_ / "fast.png", fast);
+  writeFileReplacing(dir_ / "zlib.png", zlib);
+  EXPECT_TRUE(readPng(dir_ / "fast.png") == img);
+  EXPECT_TRUE(readPng(dir_ / "zlib.png") == img);
+}
+
 TEST_F(PngIoTest, FastLevelsRoundTripLargeNoisyAndFlatImages) {
   // Noise cannot be compressed (ISA-L must fall back to stored blocks within its output
   // bound); a flat image with a few marks compresses to a small fraction.
