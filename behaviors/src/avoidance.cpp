@@ -10,7 +10,7 @@ namespace behaviors {
 AvoidancePush rangerPush(const Pose& pose, const RangerScan& ranger, double body_radius,
                          const AvoidanceParams& params) {
   AvoidancePush push;
-  if (params.distance <= 0.0) return push;
+  if (!params.enabled || params.distance <= 0.0) return push;
   const double span = std::max(params.distance - params.critical, 1e-9);
   Vec2 sum;
   double nearest_clearance = std::numeric_limits<double>::infinity();

@@ -16,7 +16,7 @@ DriveCommand gotoStep(const ShepherdObservation& obs, const ShepherdParams& para
   const Vec2 desired = velocityToPoint(obs.pose.position(), target, params.speed, params.drive);
   const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
   return driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive,
-                     params.drive);
+                     params.drive, obs.wheels, obs.control_period);
 }
 
 }  // namespace behaviors

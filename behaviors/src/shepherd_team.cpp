@@ -499,7 +499,8 @@ void ShepherdTeam::step(std::span<const ShepherdObservation> observations,
       desired = velocityToPoint(self, aim, params.speed, params.drive);
     }
     const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
-    commands[s] = driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive, params.drive);
+    commands[s] = driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive, params.drive,
+                              obs.wheels, obs.control_period);
   }
 }
 

@@ -73,7 +73,7 @@ DriveCommand strombomSheepStep(const SheepObservation& obs, const SheepModelPara
   const Vec2 desired = strombomSheepVelocity(obs, params, state, rng);
   const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
   return driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive,
-                     params.drive);
+                     params.drive, obs.wheels, obs.control_period);
 }
 
 }  // namespace behaviors

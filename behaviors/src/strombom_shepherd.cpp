@@ -61,7 +61,7 @@ DriveCommand strombomShepherdStep(const ShepherdObservation& obs, const Shepherd
   speed = std::min(speed, distance(decision.target, self) / obs.control_period);
   const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
   return driveToward(obs.pose, avoidObstacles(speed * heading, push, params.avoidance), obs.drive,
-                     params.drive);
+                     params.drive, obs.wheels, obs.control_period);
 }
 
 }  // namespace behaviors

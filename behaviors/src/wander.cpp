@@ -11,7 +11,7 @@ DriveCommand wanderStep(const SheepObservation& obs, const SheepModelParams& par
   const Vec2 desired = params.wander_speed * fromAngle(heading);
   const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
   return driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive,
-                     params.drive);
+                     params.drive, obs.wheels, obs.control_period);
 }
 
 }  // namespace behaviors

@@ -33,7 +33,8 @@ void World::Impl::behave() {
     obs.ranger = scanOf(i);
     obs.time = now;
     obs.control_period = control_dt;
-    obs.drive = {robot.limits.max_wheel_speed, robot.limits.wheel_base};
+    obs.drive = robot.limits;
+    obs.wheels = robot.wheels;
     obs.body_radius = robot.radius;
     switch (scenario.sheep.behavior) {
       case behaviors::SheepBehavior::Wander:
@@ -56,7 +57,8 @@ void World::Impl::behave() {
     obs.goal = goal;
     obs.time = now;
     obs.control_period = control_dt;
-    obs.drive = {robot.limits.max_wheel_speed, robot.limits.wheel_base};
+    obs.drive = robot.limits;
+    obs.wheels = robot.wheels;
     obs.body_radius = robot.radius;
     obs.vision_radius = scenario.shepherds.vision_radius;
     obs.arena = scenario.world.size;
@@ -68,7 +70,7 @@ void World::Impl::behave() {
       for (std::size_t h = 0; h < H; ++h) {
         behaviors::DriveCommand& c = commands[S + h];
         c = behaviors::gotoStep(shepherd_observations[h], params);
-        modes[h] = c.v == 0.0 && c.omega == 0.0 ? behaviors::ShepherdMode::Idle : behaviors::ShepherdMode::Travelling;
+        modes[h] = c.stopped() ? behaviors::ShepherdMode::Idle : behaviors::ShepherdMode::Travelling;
       }
       break;
     case behaviors::ShepherdBehavior::Strombom:

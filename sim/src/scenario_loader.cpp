@@ -919,6 +919,13 @@ void checkScenario(Scenario& s, const std::filesystem::path& base_dir, Diagnosti
     }
   }
 
+  // goal_fraction counts sheep inside the goal; the centre-of-mass test has no use for it
+  // (its default, 1, is what a dumped scenario writes, and harmless).
+  if (s.goal.test == GoalTest::GcmWithin && s.run.goal_fraction != RunConfig{}.goal_fraction &&
+      !diag.failed({"goal.test", "run.goal_fraction"})) {
+    diag.error("run.goal_fraction", "applies only to goal.test all_inside (goal.test is gcm_within)");
+  }
+
   // Sheep placement.
   const PlacementConfig& p = s.sheep.placement;
   if (!diag.failed({"sheep.placement", "sheep.count", "world.size"})) switch (p.type) {

@@ -63,7 +63,7 @@ World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
     Robot& robot = w.robots[r];
     robot.sheep = sheep;
     robot.radius = rc.radius;
-    robot.limits = {rc.wheel_base, rc.max_wheel_speed, rc.max_wheel_accel};
+    robot.limits = {rc.max_wheel_speed, rc.wheel_base, rc.max_wheel_accel, w.physics_dt, rc.kinematics};
     robot.ranger = sheep ? &s.sheep.ranger : &s.shepherds.ranger;
     robot.sense_rng = behaviors::Rng(s.run.seed, senseStream(r));
     robot.behavior_rng = behaviors::Rng(s.run.seed, behaviorStream(r));
@@ -133,7 +133,20 @@ TickReport World::controlTick() {
 }
 
 void World::Impl::applyCommands() {
-  for (std::size_t r = 0; r < robots.size(); ++r) robots[r].targets = wheelTargets(commands[r], robots[r].limits);
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    Robot& robot = robots[r];
+    if (robot.limits.kinematics == behaviors::Kinematics::Differential) {
+      robot.targets = behaviors::wheelTargets(commands[r], robot.limits);
+      continue;
+    }
+    // Holonomic: the commanded velocity within the speed limit, the heading turned to it
+    // (kept when the robot stops).
+    flockid::Vec2 v = commands[r].velocity;
+    const double speed = std::hypot(v.x, v.y);
+    if (speed > robot.limits.max_wheel_speed) v = {v.x * robot.limits.max_wheel_speed / speed, v.y * robot.limits.max_wheel_speed / speed};
+    robot.velocity = {static_cast<float>(v.x), static_cast<float>(v.y)};
+    if (speed > 0.0) robot.body->SetTransform(robot.body->GetPosition(), static_cast<float>(std::atan2(v.y, v.x)));
+  }
 }
 
 void World::Impl::physics() {
@@ -143,9 +156,15 @@ void World::Impl::physics() {
     // No sideways slip: each step the body gets exactly the velocity its wheels give it,
     // v along its heading and omega, which cancels any lateral velocity a contact left.
     // Contacts stay physical: Box2D's solver resolves them within the step.
+    // A holonomic body gets its commanded velocity, the same way.
     for (Robot& robot : robots) {
-      robot.wheels = rateLimit(robot.wheels, robot.targets, robot.limits.max_wheel_accel * physics_dt);
-      const behaviors::DriveCommand motion = bodyVelocity(robot.wheels, robot.limits.wheel_base);
+      if (robot.limits.kinematics == behaviors::Kinematics::Holonomic) {
+        robot.body->SetLinearVelocity(robot.velocity);
+        robot.body->SetAngularVelocity(0.0f);
+        continue;
+      }
+      robot.wheels = behaviors::rateLimit(robot.wheels, robot.targets, robot.limits.max_wheel_accel * physics_dt);
+      const behaviors::DriveCommand motion = behaviors::bodyVelocity(robot.wheels, robot.limits.wheel_base);
       // The body's rotation already holds cos and sin of its angle (Box2D keeps them current).
       const b2Rot& q = robot.body->GetTransform().q;
       const float v = static_cast<float>(motion.v);
@@ -167,17 +186,30 @@ void World::Impl::updateState() {
   poses.resize(total);
   velocities.resize(total);
   in_goal = 0;
+  flockid::Vec2 sum{0.0, 0.0};
   for (std::size_t r = 0; r < total; ++r) {
     const b2Body* body = robots[r].body;
     const b2Vec2 p = body->GetPosition();
     const b2Vec2 v = body->GetLinearVelocity();
     poses[r] = {p.x, p.y, std::remainder(static_cast<double>(body->GetAngle()), 2.0 * std::numbers::pi)};
     velocities[r] = {v.x, v.y};
-    if (r < static_cast<std::size_t>(sheep_count) && goal.contains(poses[r].position())) ++in_goal;
+    if (r >= static_cast<std::size_t>(sheep_count)) continue;
+    if (goal.contains(poses[r].position())) ++in_goal;
+    sum = {sum.x + poses[r].x, sum.y + poses[r].y};
   }
   if (outcome != Outcome::Running) return;
-  const auto needed = static_cast<int>(std::ceil(scenario.run.goal_fraction * sheep_count - 1e-9));
-  if (sheep_count > 0 && in_goal >= needed) {
+  bool delivered = false;
+  if (sheep_count > 0) {
+    switch (scenario.goal.test) {
+      case GoalTest::AllInside:
+        delivered = in_goal >= static_cast<int>(std::ceil(scenario.run.goal_fraction * sheep_count - 1e-9));
+        break;
+      case GoalTest::GcmWithin:
+        delivered = goal.contains({sum.x / sheep_count, sum.y / sheep_count});
+        break;
+    }
+  }
+  if (delivered) {
     outcome = Outcome::GoalReached;
   } else if (tick >= tick_limit) {
     outcome = Outcome::TimeLimit;
@@ -193,6 +225,7 @@ int World::sheepCount() const { return impl_->sheep_count; }
 int World::shepherdCount() const { return impl_->shepherd_count; }
 std::span<const behaviors::Pose> World::poses() const { return impl_->poses; }
 std::span<const flockid::Vec2> World::velocities() const { return impl_->velocities; }
+behaviors::WheelSpeeds World::wheelSpeeds(int robot) const { return impl_->robots.at(static_cast<std::size_t>(robot)).wheels; }
 double World::robotRadius(int robot) const { return impl_->robots.at(static_cast<std::size_t>(robot)).radius; }
 const behaviors::GoalRegion& World::goal() const { return impl_->goal; }
 int World::sheepInGoal() const { return impl_->in_goal; }
@@ -248,6 +281,7 @@ void World::setPose(int robot, const behaviors::Pose& pose) {
   r.body->SetAngularVelocity(0.0f);
   r.body->SetAwake(true);
   r.wheels = r.targets = {};
+  r.velocity = {0.0f, 0.0f};
   // A scripted jump is not driving: the path length continues from the new pose.
   if (robot >= w.sheep_count) w.shepherd_last.at(static_cast<std::size_t>(robot - w.sheep_count)) = pose.position();
   const Outcome before = w.outcome;

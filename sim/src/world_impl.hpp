@@ -14,8 +14,8 @@
 #include "behaviors/strombom_sheep.hpp"
 #include "behaviors/occupancy_grid.hpp"
 #include "behaviors/random.hpp"
+#include "behaviors/wheels.hpp"
 #include "flockid/point_labeller.hpp"
-#include "sim/drive.hpp"
 #include "sim/snapshot.hpp"
 #include "sim/spatial_hash.hpp"
 #include "sim/world.hpp"
@@ -23,14 +23,15 @@
 
 namespace sim {
 
-/// One differential-drive robot.
+/// One robot.
 struct Robot {
   b2Body* body = nullptr;
   bool sheep = true;
   double radius = 0.2;         // m
-  WheelLimits limits;
-  WheelSpeeds wheels;          // m/s, current
-  WheelSpeeds targets;         // m/s, set by the apply phase
+  behaviors::DriveLimits limits;
+  behaviors::WheelSpeeds wheels;   // m/s, current (differential)
+  behaviors::WheelSpeeds targets;  // m/s, set by the apply phase (differential)
+  b2Vec2 velocity{0.0f, 0.0f};     // m/s, set by the apply phase (holonomic)
   const RangerConfig* ranger = nullptr;
   behaviors::Rng sense_rng;    // sensor noise
   behaviors::Rng behavior_rng; // the behaviour's own draws

@@ -42,7 +42,7 @@ TEST(Avoidance, CloseReadingAheadTurnsAway) {
   // Pushed away from the hit: opposite to the ray direction.
   EXPECT_NEAR(dot(push.direction, fromAngle(-kPi / 8)), -1.0, 1e-9);
   const Vec2 out = avoidObstacles({1.0, 0.0}, push, params);
-  const DriveCommand cmd = driveToward(pose, out, DriveLimits{}, DriveParams{});
+  const DriveCommand cmd = driveToward(pose, out, DriveLimits{}, DriveParams{}, WheelSpeeds{}, 0.1);
   // The obstacle is ahead-right: the robot turns left.
   EXPECT_GT(cmd.omega, 0.0);
   // And it no longer heads toward the obstacle.
@@ -82,6 +82,23 @@ TEST(Avoidance, RayOriginRadiusIsAddedBack) {
   params.distance = 0.3;
   params.critical = 0.1;
   EXPECT_NEAR(rangerPush(Pose{}, s.scan, 0.2, params).strength, 0.5, 1e-9);
+}
+
+TEST(Avoidance, OffMeansOff) {
+  // Readings on every ray, one inside the critical clearance: with avoidance off nothing
+  // pushes, nothing vetoes, and the intent passes unchanged.
+  Scan s(2, 0.21);
+  for (std::size_t i = 0; i < s.ranges.size(); ++i)
+    if (i != 2) s.ranges[i] = 0.3;
+  AvoidanceParams params;
+  ASSERT_EQ(rangerPush(Pose{}, s.scan, 0.2, params).strength, 1.0);
+  params.enabled = false;
+  const AvoidancePush push = rangerPush(Pose{}, s.scan, 0.2, params);
+  EXPECT_EQ(push.strength, 0.0);
+  EXPECT_FALSE(push.has_nearest);
+  EXPECT_EQ(push.direction, (Vec2{}));
+  for (const Vec2 intent : {Vec2{0.7, 0.1}, Vec2{-0.2, 0.5}, Vec2{0.0, -1.0}})
+    EXPECT_EQ(avoidObstacles(intent, push, params), intent);
 }
 
 }  // namespace

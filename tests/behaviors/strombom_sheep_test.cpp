@@ -189,5 +189,34 @@ TEST(StrombomSheep, StepAvoidsAWallAndUsesTheMapping) {
   EXPECT_EQ(cmd.v, 0.0);
 }
 
+TEST(StrombomSheep, AvoidanceOffIgnoresTheRanger) {
+  // A sheep fleeing into a wall right ahead: with avoidance off its command is the one it
+  // gives with an empty ranger, draw for draw.
+  SheepModelParams p = zeroWeights();
+  p.rho_s = 1.0;
+  p.e = 0.3;
+  p.avoidance.enabled = false;
+  Scene s;
+  s.obs.pose = {0, 0, 0.0};
+  s.shepherds = {seen(0, {-3, 0}, {0, 0})};
+  s.bind();
+  Scene blind = s;
+  blind.bind();
+  std::vector<double> ranges(8, 2.0);
+  ranges[3] = ranges[4] = 0.22;
+  s.obs.ranger.ranges = ranges;
+  s.obs.ranger.fov = 6.283185307179586;
+  s.obs.ranger.max_range = 2.0;
+  for (int tick = 0; tick < 20; ++tick) {
+    StrombomSheepState a, b;
+    Rng ra(11, static_cast<std::uint64_t>(tick)), rb(11, static_cast<std::uint64_t>(tick));
+    const DriveCommand with_wall = strombomSheepStep(s.obs, p, a, ra);
+    const DriveCommand without = strombomSheepStep(blind.obs, p, b, rb);
+    EXPECT_EQ(with_wall.v, without.v);
+    EXPECT_EQ(with_wall.omega, without.omega);
+    EXPECT_GT(with_wall.v, 0.0);  // it drives on toward the wall
+  }
+}
+
 }  // namespace
 }  // namespace behaviors

@@ -1,13 +1,13 @@
-// Differential-drive kinematics: the pure mapping functions and the robots in the World.
-
-#include "sim/drive.hpp"
+// Robots in the World: differential-drive kinematics (wheel ramps, saturation, no slip),
+// the no-overshoot mapping at several control rates, and holonomic robots.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "behaviors/random.hpp"
+#include "behaviors/drive.hpp"
+#include "behaviors/vec_math.hpp"
 
 #include "world_test_support.hpp"
 
@@ -15,46 +15,6 @@ namespace sim {
 namespace {
 
 constexpr double kDt = 1.0 / 60.0;
-
-TEST(Drive, WheelTargetsSplitTurnRateOverTheWheelBase) {
-  const WheelLimits limits{0.4, 2.0, 4.0};
-  const WheelSpeeds w = wheelTargets({0.5, 1.0}, limits);
-  EXPECT_DOUBLE_EQ(w.left, 0.5 - 0.2);
-  EXPECT_DOUBLE_EQ(w.right, 0.5 + 0.2);
-  const auto back = bodyVelocity(w, limits.wheel_base);
-  EXPECT_DOUBLE_EQ(back.v, 0.5);
-  EXPECT_DOUBLE_EQ(back.omega, 1.0);
-}
-
-TEST(Drive, SaturationKeepsCurvature) {
-  const WheelLimits limits{0.3, 1.0, 4.0};
-  behaviors::Rng rng(5, 0);
-  for (int i = 0; i < 1000; ++i) {
-    const behaviors::DriveCommand c{rng.uniform(-3, 3), rng.uniform(-20, 20)};
-    const WheelSpeeds w = wheelTargets(c, limits);
-    const double largest = std::max(std::abs(w.left), std::abs(w.right));
-    EXPECT_LE(largest, limits.max_wheel_speed + 1e-12);
-    const auto got = bodyVelocity(w, limits.wheel_base);
-    // Same direction of travel and the same omega / v (curvature): got = s * c, 0 < s <= 1.
-    const double scale = std::abs(c.v) > 1e-9 ? got.v / c.v : got.omega / c.omega;
-    EXPECT_GT(scale, 0.0);
-    EXPECT_LE(scale, 1.0 + 1e-12);
-    EXPECT_NEAR(got.v, scale * c.v, 1e-9);
-    EXPECT_NEAR(got.omega, scale * c.omega, 1e-9);
-    // Scaled only when a wheel would exceed the limit, and then one wheel sits on it.
-    if (scale < 1.0 - 1e-12) {
-      EXPECT_NEAR(largest, limits.max_wheel_speed, 1e-12);
-    }
-  }
-}
-
-TEST(Drive, RateLimitMovesEachWheelByAtMostTheStep) {
-  const WheelSpeeds from{0.0, 1.0}, to{1.0, -1.0};
-  const WheelSpeeds got = rateLimit(from, to, 0.25);
-  EXPECT_DOUBLE_EQ(got.left, 0.25);
-  EXPECT_DOUBLE_EQ(got.right, 0.75);
-  EXPECT_EQ(rateLimit({0.9, -0.9}, to, 0.25), to);
-}
 
 /// One robot at (5, 10) heading +x in an open 20 x 20 arena.
 World oneRobot(double accel = 4.0, double max_speed = 1.0) {
@@ -171,6 +131,115 @@ TEST(Drive, HeadingVelocityAlignmentOnCurves) {
     const double theta_before = pose.theta - 0.8 * kDt;
     const double lateral = -std::sin(theta_before) * v.x + std::cos(theta_before) * v.y;
     EXPECT_NEAR(lateral, 0.0, 1e-4);
+  }
+}
+
+// A robot told every tick to head along a fixed direction (the mapping of drive.hpp, fed
+// the World's pose and wheel speeds) turns onto it without ever passing it: the heading
+// error keeps its sign and never grows, at every control rate, from every start.
+TEST(Drive, SettlesOnAHeadingWithoutOvershootAtAnyControlRate) {
+  constexpr double kDirection = 0.4;  // rad
+  for (const double hz : {1.0, 2.0, 4.0, 10.0}) {
+    for (const double start : {-3.0, -2.0, -1.0, -0.3, 0.2, 0.9, 1.8, 2.7, 3.1}) {
+      Scenario s = testing::smallArena({{5.0, 10.0}});
+      s.world.walls = false;  // it drives off at up to 1 m/s for 30 s
+      s.world.control_hz = hz;
+      World world(s);
+      world.setPose(0, {5.0, 10.0, kDirection + start});
+      const RobotConfig& rc = s.sheep.robot;
+      const behaviors::DriveLimits limits{rc.max_wheel_speed, rc.wheel_base, rc.max_wheel_accel, 1.0 / s.world.physics_hz};
+      const behaviors::Vec2 desired{0.8 * std::cos(kDirection), 0.8 * std::sin(kDirection)};
+      world.setCommandHook([&](std::span<behaviors::DriveCommand> commands) {
+        commands[0] = behaviors::driveToward(world.poses()[0], desired, limits, behaviors::DriveParams{},
+                                             world.wheelSpeeds(0), 1.0 / hz);
+      });
+      double previous = start;
+      const int ticks = static_cast<int>(30 * hz);
+      for (int t = 0; t < ticks; ++t) {
+        world.controlTick();
+        const double error = behaviors::wrapAngle(kDirection - world.poses()[0].theta);
+        // Box2D keeps the angle in float: allow its rounding.
+        ASSERT_LE(error * start, 1e-5) << hz << " Hz, start " << start << ", tick " << t << ": passed the heading";
+        ASSERT_LE(std::abs(error), std::abs(previous) + 1e-5) << hz << " Hz, start " << start << ", tick " << t;
+        previous = error;
+      }
+      EXPECT_LT(std::abs(previous), 1e-3) << hz << " Hz, start " << start;
+    }
+  }
+}
+
+/// One holonomic robot at (5, 10) in an open 20 x 20 arena, heading +x.
+World oneHolonomicRobot(double max_speed = 1.0) {
+  Scenario s = testing::smallArena({{5.0, 10.0}});
+  s.sheep.robot.kinematics = behaviors::Kinematics::Holonomic;
+  s.sheep.robot.max_wheel_speed = max_speed;
+  World world(s);
+  world.setPose(0, {5.0, 10.0, 0.0});
+  return world;
+}
+
+TEST(Holonomic, AStepCoversTheCommandedDisplacementAndTheHeadingFollows) {
+  World world = oneHolonomicRobot();
+  testing::driveAll(world, behaviors::DriveCommand::holonomic({0.3, -0.4}));
+  for (int t = 1; t <= 10; ++t) {
+    const behaviors::Pose before = world.poses()[0];
+    world.controlTick();
+    // No acceleration ramp: 0.1 s at (0.3, -0.4) m/s per tick from the first one (to
+    // Box2D's float rounding).
+    ASSERT_NEAR(world.poses()[0].x - before.x, 0.03, 1e-5) << t;
+    ASSERT_NEAR(world.poses()[0].y - before.y, -0.04, 1e-5) << t;
+    ASSERT_NEAR(world.poses()[0].theta, std::atan2(-0.4, 0.3), 1e-6) << t;
+  }
+  // A differential command means nothing to it; stopping keeps the heading.
+  testing::driveAll(world, {0.5, 1.0});
+  const behaviors::Pose before = world.poses()[0];
+  world.controlTick();
+  EXPECT_NEAR(world.poses()[0].x, before.x, 1e-6);
+  EXPECT_NEAR(world.poses()[0].y, before.y, 1e-6);
+  EXPECT_NEAR(world.poses()[0].theta, before.theta, 1e-6);
+  EXPECT_EQ(world.wheelSpeeds(0), behaviors::WheelSpeeds{});
+}
+
+TEST(Holonomic, SpeedIsCappedAtTheLimit) {
+  World world = oneHolonomicRobot(0.5);
+  testing::driveAll(world, behaviors::DriveCommand::holonomic({0.0, 2.0}));
+  world.controlTick();
+  EXPECT_NEAR(world.poses()[0].y, 10.0 + 0.05, 1e-5);
+  EXPECT_NEAR(world.poses()[0].x, 5.0, 1e-6);
+  EXPECT_NEAR(world.poses()[0].theta, std::numbers::pi / 2, 1e-6);
+}
+
+TEST(Holonomic, BodiesStillCollide) {
+  // Two holonomic robots driven head-on: they meet and stop; neither passes through.
+  Scenario s = testing::smallArena({{8.0, 10.0}, {12.0, 10.0}});
+  s.sheep.robot.kinematics = behaviors::Kinematics::Holonomic;
+  World world(s);
+  testing::drive(world, {behaviors::DriveCommand::holonomic({0.8, 0.0}), behaviors::DriveCommand::holonomic({-0.8, 0.0})});
+  for (int t = 0; t < 60; ++t) {
+    world.controlTick();
+    ASSERT_LT(world.poses()[0].x, world.poses()[1].x) << t;
+    // Box2D's contact slop allows a few millimetres of overlap.
+    ASSERT_GT(world.poses()[1].x - world.poses()[0].x, 2 * s.sheep.robot.radius - 0.02) << t;
+  }
+}
+
+TEST(Holonomic, StrombomSheepStepOneModelUnitPerTick) {
+  // A lone grazing sheep that moves every tick (p_graze 1): each step is delta * scale
+  // long, whatever direction the noise picks, and the heading is the step's direction.
+  Scenario s = testing::smallArena({{10.0, 10.0}});
+  s.world.walls = false;
+  s.sheep.behavior = behaviors::SheepBehavior::Strombom;
+  s.sheep.robot.kinematics = behaviors::Kinematics::Holonomic;
+  s.sheep.robot.max_wheel_speed = 5.0;
+  s.sheep.model.p_graze = 1.0;
+  s.sheep.model.scale = 0.25;  // 2.5 m/s at 10 Hz
+  World world(s);
+  for (int t = 0; t < 30; ++t) {
+    const behaviors::Pose before = world.poses()[0];
+    world.controlTick();
+    const behaviors::Pose after = world.poses()[0];
+    ASSERT_NEAR(std::hypot(after.x - before.x, after.y - before.y), 0.25, 1e-5) << t;
+    ASSERT_NEAR(std::atan2(after.y - before.y, after.x - before.x), after.theta, 1e-4) << t;
   }
 }
 

@@ -84,6 +84,38 @@ run: {seed: 18446744073709551615, time_limit: 2.5}
   EXPECT_EQ(s.run.time_limit, 2.5);
 }
 
+TEST(ScenarioLoader, KinematicsAvoidanceAndGoalTest) {
+  const sim::Scenario defaults = load("");
+  EXPECT_EQ(defaults.sheep.robot.kinematics, behaviors::Kinematics::Differential);
+  EXPECT_EQ(defaults.shepherds.robot.kinematics, behaviors::Kinematics::Differential);
+  EXPECT_TRUE(defaults.sheep.model.avoidance.enabled);
+  EXPECT_TRUE(defaults.shepherds.params.avoidance.enabled);
+  EXPECT_EQ(defaults.goal.test, sim::GoalTest::AllInside);
+  const sim::Scenario s = load(R"(
+goal: {test: gcm_within, radius: 2.5}
+sheep:
+  robot: {kinematics: holonomic}
+  model: {avoidance: {enabled: false}}
+shepherds:
+  robot: {kinematics: holonomic}
+  params: {avoidance: {enabled: no}}
+)");
+  EXPECT_EQ(s.sheep.robot.kinematics, behaviors::Kinematics::Holonomic);
+  EXPECT_EQ(s.shepherds.robot.kinematics, behaviors::Kinematics::Holonomic);
+  EXPECT_FALSE(s.sheep.model.avoidance.enabled);
+  EXPECT_FALSE(s.shepherds.params.avoidance.enabled);
+  EXPECT_EQ(s.goal.test, sim::GoalTest::GcmWithin);
+  EXPECT_EQ(load(sim::dumpScenario(s)).goal.test, sim::GoalTest::GcmWithin);
+  EXPECT_EQ(single("sheep:\n  robot:\n    kinematics: omni\n"),
+            "t.yaml:3:17: sheep.robot.kinematics: unknown value 'omni'; expected one of differential | holonomic");
+  EXPECT_EQ(single("goal: {test: gcm}\n"),
+            "t.yaml:1:14: goal.test: unknown value 'gcm'; expected one of all_inside | gcm_within");
+  // The fraction of sheep inside has no meaning for the centre-of-mass test.
+  EXPECT_EQ(single("goal: {test: gcm_within}\nrun: {goal_fraction: 0.9}\n"),
+            "t.yaml:2:22: run.goal_fraction: applies only to goal.test all_inside (goal.test is gcm_within)");
+  EXPECT_NO_THROW(load("goal: {test: all_inside}\nrun: {goal_fraction: 0.9}\n"));
+}
+
 TEST(ScenarioLoader, EveryFlockidMethodNameLoads) {
   for (const char* name : {"grid", "exact", "compact-area", "flock-blobs", "perceived-centre"}) {
     const sim::Scenario s = load(std::string("flockid: {method: ") + name + "}");

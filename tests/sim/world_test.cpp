@@ -149,6 +149,69 @@ TEST(Goal, DrivingTheLastSheepInEndsTheRun) {
   EXPECT_LT(world.poses()[1].x, 16.5 + 0.5 * 0.1 + 1e-6);  // stopped the tick it got in
 }
 
+TEST(Goal, GcmWithinEndsTheRunWhenTheCentreOfMassIsInTheGoal) {
+  // Goal disc radius 1 at (15, 15). Two sheep straddle it, a third is inside: their centre
+  // of mass (15, 15) is too.
+  const auto arena = [](std::vector<flockid::Vec2> sheep) {
+    Scenario s = testing::smallArena(std::move(sheep));
+    s.goal.centre = {15.0, 15.0};
+    s.goal.test = GoalTest::GcmWithin;
+    return s;
+  };
+  Scenario s = arena({{13.0, 15.0}, {16.9, 15.0}, {15.1, 15.0}});
+  {
+    World world(s);  // centre of mass (18, 18)
+    EXPECT_EQ(world.sheepInGoal(), 1);
+    EXPECT_EQ(world.outcome(), Outcome::GoalReached);
+  }
+  {
+    s.goal.test = GoalTest::AllInside;  // only one of three inside
+    World world(s);
+    EXPECT_EQ(world.outcome(), Outcome::Running);
+  }
+  // Centre of mass (14.1, 15): 0.9 m from the centre, inside; (13.9, 15): outside. Every
+  // sheep stays outside the goal.
+  for (const auto& [far_x, inside] : {std::pair{11.7, true}, std::pair{11.3, false}}) {
+    Scenario t = arena({{far_x, 15.0}, {16.5, 15.0}});
+    const double gcm = (far_x + 16.5) / 2;
+    ASSERT_EQ(std::abs(gcm - 15.0) <= 1.0, inside);
+    World world(t);
+    EXPECT_EQ(world.sheepInGoal(), 0);
+    EXPECT_EQ(world.outcome(), inside ? Outcome::GoalReached : Outcome::Running) << far_x;
+  }
+  // A rectangle goal: the centre of mass inside the rectangle.
+  Scenario r = arena({{15.0, 18.0}, {19.0, 18.0}});
+  r.goal.shape = GoalShape::Rectangle;
+  r.goal.centre = {17.5, 18.0};
+  r.goal.size = {1.0, 1.0};
+  EXPECT_EQ(World(r).outcome(), Outcome::GoalReached);
+  r.goal.centre = {18.5, 18.0};
+  EXPECT_EQ(World(r).outcome(), Outcome::Running);
+}
+
+TEST(Goal, GcmWithinIsReachedByDrivingTheHerd) {
+  // Two sheep driven side by side toward the goal (radius 1 at (18, 18)): the run ends the
+  // tick their centre of mass enters it, while both are still outside.
+  Scenario s = testing::smallArena({{14.0, 16.5}, {14.0, 19.5}});
+  s.goal.test = GoalTest::GcmWithin;
+  World world(s);
+  world.setPose(0, {14.0, 16.5, 0.0});
+  world.setPose(1, {14.0, 19.5, 0.0});
+  testing::driveAll(world, {0.5, 0.0});
+  int ticks = 0;
+  while (!world.done() && ticks < 200) {
+    world.controlTick();
+    ++ticks;
+  }
+  EXPECT_EQ(world.outcome(), Outcome::GoalReached);
+  EXPECT_EQ(world.sheepInGoal(), 0);
+  const double gcm_x = 0.5 * (world.poses()[0].x + world.poses()[1].x);
+  // Each sheep is 1.5 m off the centre line, never inside; their centre of mass (y = 18)
+  // enters at x = 17.
+  EXPECT_GE(gcm_x, 17.0);
+  EXPECT_LT(gcm_x, 17.0 + 0.05 + 1e-6);
+}
+
 TEST(PathLength, ShepherdPathIsTheDistanceDrivenNotTheDisplacement) {
   Scenario s = testing::smallArena({{2.0, 2.0}});
   s.shepherds.count = 2;

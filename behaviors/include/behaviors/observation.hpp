@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 
+#include "behaviors/describe.hpp"
 #include "behaviors/occupancy_grid.hpp"
 #include "flockid/types.hpp"
 
@@ -55,11 +56,31 @@ struct GoalRegion {
   }
 };
 
-/// What the differential drive can do: the (v, omega) mapping keeps every command inside
-/// these limits, turning first (see drive.hpp).
+/// How a robot moves. `differential`: two wheels, it drives along its heading and turns
+/// (non-holonomic; turn-then-go, drive.hpp). `holonomic`: it moves in any direction at the
+/// commanded world-frame velocity, its heading following the motion.
+enum class Kinematics { Differential, Holonomic };
+inline constexpr Choice<Kinematics> kKinematicsChoices[] = {
+    {"differential", Kinematics::Differential}, {"holonomic", Kinematics::Holonomic}};
+inline std::span<const Choice<Kinematics>> choices(Kinematics) { return kKinematicsChoices; }
+
+/// Left and right wheel ground speeds of a differential-drive robot.
+struct WheelSpeeds {
+  double left = 0.0;   ///< m/s
+  double right = 0.0;  ///< m/s
+  friend bool operator==(const WheelSpeeds&, const WheelSpeeds&) = default;
+};
+
+/// What a robot's drive can do. The (v, omega) mapping keeps every command inside these
+/// limits, turning first, and never turns the robot past the desired heading (drive.hpp).
 struct DriveLimits {
-  double max_wheel_speed = 1.0;  ///< m/s, per wheel
+  double max_wheel_speed = 1.0;  ///< m/s, per wheel (holonomic: the body's speed limit)
   double wheel_base = 0.3;       ///< m, distance between the wheels
+  double max_wheel_accel = 4.0;  ///< m/s^2, per wheel (differential)
+  /// s, how often the wheels update toward their targets (the physics step); a command is
+  /// held for control_period / step of them.
+  double step = 1.0 / 60.0;
+  Kinematics kinematics = Kinematics::Differential;
   /// Fastest forward speed, m/s (both wheels at max_wheel_speed).
   double maxSpeed() const { return max_wheel_speed; }
   /// Fastest turn rate, rad/s (wheels at +-max_wheel_speed).
@@ -76,7 +97,8 @@ struct SheepObservation {
   RangerScan ranger;
   double time = 0.0;              ///< s, simulated
   double control_period = 0.1;    ///< s, time between control ticks (1 / control_hz)
-  DriveLimits drive;              ///< this robot's wheel limits
+  DriveLimits drive;              ///< this robot's drive
+  WheelSpeeds wheels;             ///< m/s, its wheel speeds now (differential drive)
   double body_radius = 0.2;       ///< m, this robot's footprint radius
 };
 
@@ -90,7 +112,8 @@ struct ShepherdObservation {
   GoalRegion goal;
   double time = 0.0;               ///< s, simulated
   double control_period = 0.1;     ///< s, time between control ticks (1 / control_hz)
-  DriveLimits drive;               ///< this robot's wheel limits
+  DriveLimits drive;               ///< this robot's drive
+  WheelSpeeds wheels;              ///< m/s, its wheel speeds now (differential drive)
   double body_radius = 0.2;        ///< m, this robot's footprint radius
   double vision_radius = 10.0;     ///< m, how far it sees sheep
   Vec2 arena{0.0, 0.0};            ///< m, arena size: the field is [0, x] x [0, y] (0: unknown)
@@ -99,10 +122,27 @@ struct ShepherdObservation {
   const OccupancyGrid* obstacles = nullptr;
 };
 
-/// Differential-drive command: forward speed and turn rate, before saturation.
+/// What a robot is told to do for one control tick, in the form its kinematics executes:
+/// a differential-drive robot takes (v, omega) (then saturated by its wheels), a holonomic
+/// robot takes `velocity` and ignores (v, omega). The one mapping from a behaviour's desired
+/// velocity, driveToward() (drive.hpp), fills the form that the robot's DriveLimits name.
 struct DriveCommand {
-  double v = 0.0;      ///< m/s
-  double omega = 0.0;  ///< rad/s
+  double v = 0.0;      ///< m/s, forward speed (differential)
+  double omega = 0.0;  ///< rad/s, turn rate, counter-clockwise (differential)
+  Vec2 velocity;       ///< m/s, world frame (holonomic)
+
+  /// No motion.
+  constexpr DriveCommand() = default;
+  /// A differential-drive command.
+  constexpr DriveCommand(double forward, double turn) : v(forward), omega(turn) {}
+  /// A holonomic command: move at `world_velocity` (m/s).
+  static constexpr DriveCommand holonomic(Vec2 world_velocity) {
+    DriveCommand command;
+    command.velocity = world_velocity;
+    return command;
+  }
+  /// True when the command asks for no motion at all.
+  bool stopped() const { return v == 0.0 && omega == 0.0 && velocity.x == 0.0 && velocity.y == 0.0; }
 };
 
 }  // namespace behaviors

@@ -62,12 +62,16 @@ inline std::span<const Choice<NearSheep>> choices(NearSheep) { return kNearSheep
 /// Ranger-based obstacle avoidance (every behaviour, highest priority). Distances are
 /// clearances: ranger distance from the robot's centre minus its body radius.
 struct AvoidanceParams {
+  /// Off: the ranger readings are ignored and the behaviour's velocity goes to the drive
+  /// unchanged (the bodies still collide).
+  bool enabled = true;
   double distance = 0.4;   ///< m, clearance below which a reading pushes the robot away
   double critical = 0.1;   ///< m, clearance below which avoidance overrides everything
   double weight = 1.5;     ///< push at `critical`, relative to the desired speed
 
   template <class V>
   void describe(V& v) {
+    v.field("enabled", enabled, "", "avoid what the ranger sees (false: ignore it; bodies still collide)");
     v.field("distance", distance, "m", "clearance below which a ranger reading repels", Limits::nonNegative());
     v.field("critical", critical, "m", "clearance below which avoidance overrides every other goal", Limits::nonNegative());
     v.field("weight", weight, "", "repulsion at the critical clearance, relative to the desired speed", Limits::nonNegative());
@@ -78,14 +82,16 @@ struct AvoidanceParams {
   }
 };
 
-/// The shared (v, omega) mapping (drive.hpp): turn-then-go.
+/// The shared (v, omega) mapping (drive.hpp): turn-then-go, never past the heading.
 struct DriveParams {
-  double turn_gain = 3.0;    ///< 1/s, omega = turn_gain * heading error (then saturated)
+  /// 1/s, omega = turn_gain * heading error, then saturated, and lowered where the wheels
+  /// would turn the robot past the desired heading (drive.hpp).
+  double turn_gain = 3.0;
   double arrive_gain = 1.0;  ///< 1/s, speed toward a target point is at most arrive_gain * distance
 
   template <class V>
   void describe(V& v) {
-    v.field("turn_gain", turn_gain, "1/s", "turn rate per radian of heading error", Limits::positive());
+    v.field("turn_gain", turn_gain, "1/s", "turn rate per radian of heading error (lowered where it would turn past the heading)", Limits::positive());
     v.field("arrive_gain", arrive_gain, "1/s", "speed per metre of distance when arriving at a point", Limits::positive());
   }
 };
@@ -108,7 +114,7 @@ struct SheepModelParams {
   double wander_turn = 0.5;   ///< rad, `wander` picks a heading uniformly within +-wander_turn of its own
   /// Walls and obstacles. Tighter than the shepherds' default because the ranger also
   /// sees the neighbours, which the model's own repulsion (ra) already handles.
-  AvoidanceParams avoidance{.distance = 0.15, .critical = 0.05, .weight = 1.5};
+  AvoidanceParams avoidance{.enabled = true, .distance = 0.15, .critical = 0.05, .weight = 1.5};
   DriveParams drive;          ///< heading -> (v, omega)
 
   template <class V>

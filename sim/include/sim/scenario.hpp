@@ -94,12 +94,22 @@ inline constexpr Choice<GoalShape> kGoalShapeChoices[] = {
     {"circle", GoalShape::Circle}, {"rectangle", GoalShape::Rectangle}};
 inline std::span<const Choice<GoalShape>> choices(GoalShape) { return kGoalShapeChoices; }
 
-/// The region the sheep must be brought to.
+/// When the sheep count as delivered.
+enum class GoalTest { AllInside, GcmWithin };
+inline constexpr Choice<GoalTest> kGoalTestChoices[] = {
+    {"all_inside", GoalTest::AllInside}, {"gcm_within", GoalTest::GcmWithin}};
+inline std::span<const Choice<GoalTest>> choices(GoalTest) { return kGoalTestChoices; }
+
+/// The region the sheep must be brought to, and when they count as there.
 struct GoalConfig {
   GoalShape shape = GoalShape::Circle;
   Vec2 centre{5.0, 5.0};   ///< m
   double radius = 4.0;     ///< m (circle)
   Vec2 size{8.0, 8.0};     ///< m (rectangle)
+  /// all_inside: the run succeeds once run.goal_fraction of the sheep are inside the region;
+  /// gcm_within: once the sheep's centre of mass is inside it (a circle: within `radius` of
+  /// `centre`), Strömbom et al. 2014's criterion.
+  GoalTest test = GoalTest::AllInside;
 
   template <class V>
   void describe(V& v) {
@@ -107,11 +117,17 @@ struct GoalConfig {
     v.field("centre", centre, "m", "centre of the goal region");
     v.field("radius", radius, "m", "radius (circle)", Limits::positive());
     v.field("size", size, "m", "width and height (rectangle)", Limits::positive());
+    v.field("test", test, "", "all_inside (run.goal_fraction of the sheep inside the region) | gcm_within (the sheep's centre of mass inside it)");
   }
 };
 
-/// Differential-drive robot parameters.
+/// Robot parameters: body and drive.
 struct RobotConfig {
+  /// differential: two wheels, drives along its heading (turn-then-go, behaviors/drive.hpp);
+  /// holonomic: the body moves at the commanded world-frame velocity each tick (capped at
+  /// max_wheel_speed, no acceleration limit), its heading turned to the motion; the body
+  /// and its collisions are the same.
+  behaviors::Kinematics kinematics = behaviors::Kinematics::Differential;
   double radius = 0.2;            ///< m, circular footprint
   double wheel_base = 0.3;        ///< m, distance between the wheels
   double max_wheel_speed = 1.0;   ///< m/s
@@ -120,9 +136,10 @@ struct RobotConfig {
 
   template <class V>
   void describe(V& v) {
+    v.field("kinematics", kinematics, "", "differential (drives along its heading, turns with its wheels) | holonomic (moves at the commanded velocity each tick, heading following the motion; wheel_base and max_wheel_accel unused)");
     v.field("radius", radius, "m", "circular footprint radius", Limits::positive());
     v.field("wheel_base", wheel_base, "m", "distance between the wheels", Limits::positive());
-    v.field("max_wheel_speed", max_wheel_speed, "m/s", "wheel speed limit", Limits::positive());
+    v.field("max_wheel_speed", max_wheel_speed, "m/s", "wheel speed limit (holonomic: speed limit)", Limits::positive());
     v.field("max_wheel_accel", max_wheel_accel, "m/s^2", "wheel acceleration limit", Limits::positive());
     v.field("density", density, "kg/m^2", "body density", Limits::positive());
   }
@@ -195,7 +212,7 @@ struct SheepConfig {
   void describe(V& v) {
     v.field("count", count, "", "number of sheep", Limits::range(0, 1e7));
     v.section("placement", placement, "start positions");
-    v.section("robot", robot, "differential-drive parameters");
+    v.section("robot", robot, "body and drive");
     v.section("ranger", ranger, "range sensor");
     v.field("behavior", behavior, "", "wander | strombom");
     v.section("model", model, "Stromboem sheep model parameters");
@@ -228,7 +245,7 @@ struct ShepherdConfig {
     v.field("vision_noise", vision_noise, "m", "std. dev. of observed position noise", Limits::nonNegative());
     v.field("occlusion", occlusion, "", "obstacles block line of sight");
     v.field("view", view, "", "individual | shared");
-    v.section("robot", robot, "differential-drive parameters");
+    v.section("robot", robot, "body and drive");
     v.section("ranger", ranger, "range sensor");
     v.field("behavior", behavior, "", "goto | herd | strombom");
     v.section("params", params, "shepherd behaviour parameters");
@@ -258,13 +275,13 @@ struct FlockidConfig {
 /// How long and from which seed.
 struct RunConfig {
   double time_limit = 300.0;     ///< s of simulated time
-  double goal_fraction = 1.0;    ///< stop when this fraction of sheep is inside the goal
+  double goal_fraction = 1.0;    ///< goal.test all_inside: stop when this fraction of sheep is inside the goal
   std::uint64_t seed = 1;
 
   template <class V>
   void describe(V& v) {
     v.field("time_limit", time_limit, "s", "simulated time limit", Limits::positive());
-    v.field("goal_fraction", goal_fraction, "", "fraction of sheep in the goal that ends the run", Limits::unit());
+    v.field("goal_fraction", goal_fraction, "", "fraction of sheep in the goal that ends the run (goal.test all_inside)", Limits::unit());
     v.field("seed", seed, "", "seed of every random draw");
   }
 };

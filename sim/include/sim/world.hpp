@@ -1,7 +1,8 @@
 #pragma once
 // The simulated world: a Box2D 2.4 world (top-down, no gravity) holding the arena walls,
-// static obstacles, an optional bitmap floor plan, and differential-drive robots (sheep and
-// shepherds). Box2D stays behind a pimpl: only sim/src includes it.
+// static obstacles, an optional bitmap floor plan, and robots (sheep and shepherds), each
+// differential-drive or holonomic (robot.kinematics). Box2D stays behind a pimpl: only
+// sim/src includes it.
 //
 // One control tick, controlTick(), runs these phases in this order:
 //   1. sense      every robot's sensors, from the state at the start of the tick:
@@ -17,13 +18,18 @@
 //                 one labelling of the union of the views, every shepherd an observer),
 //                 then stable flock ids per view (behaviors::FlockIdentifier).
 //   3. behaviours one controller call per robot (sheep: wander | strombom; shepherds:
-//                 goto | herd | strombom), in robot order, giving (v, omega) commands.
-//   4. apply      commands become wheel-speed targets: v_L,R = v -/+ omega*b/2, saturated
-//                 by scaling both by v_max / max(|v_L|, |v_R|) (keeps the curvature).
+//                 goto | herd | strombom), in robot order, giving commands in the form the
+//                 robot's kinematics executes (behaviors::DriveCommand).
+//   4. apply      differential: (v, omega) become wheel-speed targets v_L,R = v -/+ omega*b/2,
+//                 saturated by scaling both by v_max / max(|v_L|, |v_R|) (keeps the
+//                 curvature); holonomic: the commanded velocity, capped at v_max, and the
+//                 heading turned to it.
 //   5. physics    physics_hz / control_hz fixed Box2D steps; before each, every wheel moves
 //                 toward its target by at most max_wheel_accel*dt and the body gets the
-//                 resulting non-holonomic velocity (see sim/src/drive.hpp).
-//   6. clock      tick += 1, time = tick / control_hz; goal count and termination updated.
+//                 resulting non-holonomic velocity (behaviors/wheels.hpp); a holonomic body
+//                 gets its commanded velocity.
+//   6. clock      tick += 1, time = tick / control_hz; goal count and termination (goal.test)
+//                 updated.
 // Observers (metrics, trajectory, frames) belong to the caller and run after controlTick().
 //
 // Robots are indexed sheep first (0..S-1), then shepherds (S..S+H-1), in scenario order;
@@ -90,7 +96,7 @@ struct TickReport {
 /// How a run stands.
 enum class Outcome {
   Running,      ///< neither goal nor time limit reached
-  GoalReached,  ///< at least run.goal_fraction of the sheep are inside the goal
+  GoalReached,  ///< the goal test passed: run.goal_fraction of the sheep inside the goal (all_inside), or their centre of mass (gcm_within)
   TimeLimit,    ///< run.time_limit of simulated time elapsed first
 };
 
@@ -138,6 +144,9 @@ class World {
   std::span<const behaviors::Pose> poses() const;
   /// m/s, world-frame linear velocities of every robot, same order as poses().
   std::span<const flockid::Vec2> velocities() const;
+  /// m/s, robot `robot`'s wheel speeds now (what its behaviour is given; zero for a
+  /// holonomic robot).
+  behaviors::WheelSpeeds wheelSpeeds(int robot) const;
   /// m, footprint radius of robot `robot`.
   double robotRadius(int robot) const;
 

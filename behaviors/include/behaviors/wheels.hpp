@@ -1,7 +1,8 @@
 #pragma once
-// Differential-drive kinematics shared by the World and its tests: (v, omega) commands to
-// wheel speeds, wheel saturation and acceleration limits, wheel speeds back to body motion.
-// Pure functions on plain values; the World applies them every physics sub-step.
+// Differential-drive kinematics: (v, omega) commands to wheel speeds, wheel saturation and
+// acceleration limits, wheel speeds back to body motion. Pure functions on plain values,
+// shared by the World (which applies them every physics step) and the (v, omega) mapping
+// (drive.hpp, which predicts with them how far a command will turn the robot).
 
 #include <algorithm>
 #include <cassert>
@@ -9,26 +10,12 @@
 
 #include "behaviors/observation.hpp"
 
-namespace sim {
-
-/// Left and right wheel ground speeds.
-struct WheelSpeeds {
-  double left = 0.0;   ///< m/s
-  double right = 0.0;  ///< m/s
-  friend bool operator==(const WheelSpeeds&, const WheelSpeeds&) = default;
-};
-
-/// The drive parameters a robot's kinematics need.
-struct WheelLimits {
-  double wheel_base = 0.3;       ///< m, > 0, distance between the wheels
-  double max_wheel_speed = 1.0;  ///< m/s, > 0
-  double max_wheel_accel = 4.0;  ///< m/s^2, > 0
-};
+namespace behaviors {
 
 /// Wheel speeds that realise `command`: v_L,R = v -/+ omega*b/2, then, when a wheel would
 /// exceed max_wheel_speed, both scaled by max_wheel_speed / max(|v_L|, |v_R|) so that the
 /// curvature omega/v is kept. Precondition: finite command.
-inline WheelSpeeds wheelTargets(const behaviors::DriveCommand& command, const WheelLimits& limits) {
+inline WheelSpeeds wheelTargets(const DriveCommand& command, const DriveLimits& limits) {
   assert(std::isfinite(command.v) && std::isfinite(command.omega));
   const double half = 0.5 * command.omega * limits.wheel_base;
   WheelSpeeds w{command.v - half, command.v + half};
@@ -51,8 +38,8 @@ inline WheelSpeeds rateLimit(const WheelSpeeds& current, const WheelSpeeds& targ
 }
 
 /// Body motion of wheel speeds `w`: v = (v_L + v_R)/2 (m/s), omega = (v_R - v_L)/b (rad/s).
-inline behaviors::DriveCommand bodyVelocity(const WheelSpeeds& w, double wheel_base) {
+inline DriveCommand bodyVelocity(const WheelSpeeds& w, double wheel_base) {
   return {0.5 * (w.left + w.right), (w.right - w.left) / wheel_base};
 }
 
-}  // namespace sim
+}  // namespace behaviors
