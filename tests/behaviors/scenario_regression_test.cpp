@@ -1,6 +1,7 @@
 // Scenario regression tests of the behaviours: the real CLI (HERDSIM_BIN) runs the bundled
-// behaviour scenarios for several seeds and the outcome in summary.json is counted; for the
-// obstacle scenario every recorded pose of every robot is checked against the obstacles.
+// behaviour scenarios for several seeds and the outcome in summary.json (or a sweep's
+// points.csv) is counted; for the obstacle scenario every recorded pose of every robot is
+// checked against the obstacles.
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <unistd.h>
 
@@ -124,6 +128,79 @@ TEST(ScenarioRegression, StrombomN50SucceedsForAtLeastNineOfTenSeeds) {
   int successes = 0;
   for (int seed = 1; seed <= 10; ++seed) successes += succeeds("strombom-N50", seed) ? 1 : 0;
   EXPECT_GE(successes, 9);
+}
+
+// Runs `seeds` seeds (1, 2, ...) of `scenario` with `overrides` (key: value) as a one-point
+// `herdsim sweep -j 2`, as a user would; returns {successes, finished runs}.
+std::pair<int, int> sweepPoint(const std::string& scenario, const std::vector<std::pair<std::string, std::string>>& overrides,
+                               int seeds) {
+  const char* bin = std::getenv("HERDSIM_BIN");
+  EXPECT_NE(bin, nullptr) << "HERDSIM_BIN is not set";
+  if (bin == nullptr) return {0, 0};
+  std::string name = scenario;
+  for (const auto& [key, value] : overrides) name += "-" + value;
+  const fs::path dir = fs::temp_directory_path() / ("herdsim-sweep-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream spec(dir / "sweep.yaml");
+    spec << "scenario: '" << scenarioFile(scenario).string() << "'\nparameters:\n";
+    for (const auto& [key, value] : overrides) spec << "  " << key << ": [" << value << "]\n";
+    spec << "seeds: " << seeds << "\nset:\n  output.trajectory: false\n";
+  }
+  const std::string command = std::string(bin) + " sweep '" + (dir / "sweep.yaml").string() + "' -j 2 --quiet --out '" +
+                              (dir / "out").string() + "' > '" + (dir / "log.txt").string() + "' 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  // points.csv: a header, then the one point; find the columns by name.
+  std::ifstream in(dir / "out" / "points.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream stream(line);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const auto names = split(header), cells = split(row);
+  const auto column = [&](const std::string& key) {
+    const auto it = std::find(names.begin(), names.end(), key);
+    EXPECT_NE(it, names.end()) << key << " not in " << header;
+    const auto index = static_cast<std::size_t>(it - names.begin());
+    return it == names.end() || index >= cells.size() ? -1 : std::stoi(cells[index]);
+  };
+  const std::pair<int, int> result{column("successes"), column("ok")};
+  fs::remove_all(dir);
+  return result;
+}
+
+// The model in its own terms (Strömbom et al. 2014): a plane with nothing to hit, where
+// one shepherd herds N sheep that each follow enough nearest neighbours, and not when they
+// follow too few (docs/strombom-2014.md has the whole map).
+TEST(ScenarioRegression, Strombom2014HasNothingToHit) {
+  const sim::Scenario s = sim::loadScenario(scenarioFile("strombom-2014"));
+  EXPECT_FALSE(s.world.walls);
+  EXPECT_TRUE(s.world.obstacles.empty());
+  EXPECT_TRUE(s.world.map.image.empty());
+  EXPECT_EQ(s.goal.test, sim::GoalTest::GcmWithin);
+  EXPECT_EQ(s.sheep.robot.kinematics, behaviors::Kinematics::Holonomic);
+  EXPECT_EQ(s.shepherds.robot.kinematics, behaviors::Kinematics::Holonomic);
+  EXPECT_FALSE(s.sheep.model.avoidance.enabled);
+  // One model step per tick, 8,000 of them.
+  EXPECT_EQ(s.world.control_hz, 1.0);
+  EXPECT_EQ(s.run.time_limit, 8000.0);
+}
+
+TEST(ScenarioRegression, Strombom2014TwentySheepFollowingAllOthersAreHerdedInNineOfTenSeeds) {
+  const auto [successes, runs] = sweepPoint("strombom-2014", {{"sheep.count", "20"}, {"sheep.model.n_nearest", "19"}}, 10);
+  EXPECT_EQ(runs, 10);
+  EXPECT_GE(successes, 9);
+}
+
+TEST(ScenarioRegression, Strombom2014FiftySheepFollowingFiveAreNotHerdedInNineOfTenSeeds) {
+  const auto [successes, runs] = sweepPoint("strombom-2014", {{"sheep.count", "50"}, {"sheep.model.n_nearest", "5"}}, 10);
+  EXPECT_EQ(runs, 10);
+  EXPECT_LE(successes, 1);
 }
 
 TEST(ScenarioRegression, Paper40x40BringsEveryFlockToTheGoalForMostSeeds) {

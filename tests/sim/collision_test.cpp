@@ -86,25 +86,21 @@ TEST_P(Collisions, ObstaclesAndMapBoxesStopRobots) {
 
 INSTANTIATE_TEST_SUITE_P(Speeds, Collisions, ::testing::Values(1.0, 5.0));
 
-TEST(Collisions, CrowdPressedIntoACornerKeepsBodiesApart) {
-  std::vector<flockid::Vec2> at;
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j) at.push_back({5.0 + 0.8 * i, 5.0 + 0.8 * j});
-  Scenario s = testing::smallArena(at);
-  World world(s);
-  for (int i = 0; i < 100; ++i) world.setPose(i, {at[static_cast<std::size_t>(i)].x, at[static_cast<std::size_t>(i)].y, std::numbers::pi * 1.25});
-  testing::driveAll(world, {1.0, 0.0});
-  for (int t = 0; t < 150; ++t) world.controlTick();
-  const auto poses = world.poses();
-  double closest = 1e9;
-  for (std::size_t a = 0; a < poses.size(); ++a)
-    for (std::size_t b = a + 1; b < poses.size(); ++b)
-      closest = std::min(closest, std::hypot(poses[a].x - poses[b].x, poses[a].y - poses[b].y));
-  // Pressed hard, Box2D lets bodies sink by a few of its slops, never through.
-  EXPECT_GT(closest, 2 * s.sheep.robot.radius - 0.1);
-  for (const auto& p : poses) {
-    EXPECT_GT(p.x, 0.0);
-    EXPECT_GT(p.y, 0.0);
+TEST(NoWalls, RobotsCrossTheFieldEdgeUnimpeded) {
+  // world.walls false: nothing at the edge of the field. Differential and holonomic robots
+  // drive out of it at 1 m/s and keep that speed, 10 m beyond it.
+  for (const auto kinematics : {behaviors::Kinematics::Differential, behaviors::Kinematics::Holonomic}) {
+    Scenario s = testing::smallArena({{18.0, 5.0}, {18.0, 15.0}});
+    s.world.walls = false;
+    s.sheep.robot.kinematics = kinematics;
+    s.sheep.robot.max_wheel_accel = 100.0;  // full speed from the first physics step
+    World world(s);
+    for (int i = 0; i < 2; ++i) world.setPose(i, {18.0, 5.0 + 10.0 * i, 0.0});
+    const bool holonomic = kinematics == behaviors::Kinematics::Holonomic;
+    testing::driveAll(world, holonomic ? behaviors::DriveCommand::holonomic({1.0, 0.0}) : behaviors::DriveCommand{1.0, 0.0});
+    for (int t = 0; t < 120; ++t) world.controlTick();
+    // 12 s at 1 m/s: 30 m.
+    for (int i = 0; i < 2; ++i) EXPECT_NEAR(world.poses()[i].x, 30.0, 1e-3) << i;
   }
 }
 

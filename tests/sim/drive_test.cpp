@@ -17,10 +17,12 @@ namespace {
 constexpr double kDt = 1.0 / 60.0;
 
 /// One robot at (5, 10) heading +x in an open 20 x 20 arena.
-World oneRobot(double accel = 4.0, double max_speed = 1.0) {
+World oneRobot(double accel = 4.0, double max_speed = 1.0,
+               behaviors::Kinematics kinematics = behaviors::Kinematics::Differential) {
   Scenario s = testing::smallArena({{5.0, 10.0}});
   s.sheep.robot.max_wheel_accel = accel;
   s.sheep.robot.max_wheel_speed = max_speed;
+  s.sheep.robot.kinematics = kinematics;
   World world(s);
   world.setPose(0, {5.0, 10.0, 0.0});
   return world;
@@ -169,14 +171,7 @@ TEST(Drive, SettlesOnAHeadingWithoutOvershootAtAnyControlRate) {
 }
 
 /// One holonomic robot at (5, 10) in an open 20 x 20 arena, heading +x.
-World oneHolonomicRobot(double max_speed = 1.0) {
-  Scenario s = testing::smallArena({{5.0, 10.0}});
-  s.sheep.robot.kinematics = behaviors::Kinematics::Holonomic;
-  s.sheep.robot.max_wheel_speed = max_speed;
-  World world(s);
-  world.setPose(0, {5.0, 10.0, 0.0});
-  return world;
-}
+World oneHolonomicRobot(double max_speed = 1.0) { return oneRobot(4.0, max_speed, behaviors::Kinematics::Holonomic); }
 
 TEST(Holonomic, AStepCoversTheCommandedDisplacementAndTheHeadingFollows) {
   World world = oneHolonomicRobot();

@@ -12,9 +12,12 @@
 //   speed [m/s] = model units per tick * scale * control_hz
 // Everything else (herd, goto, avoidance, drive) is in SI units.
 // Choosing the scale: ra * scale should exceed a sheep's diameter (the robots touch below it),
-// and delta * scale * control_hz should stay below the wheel limit, or the published speed
-// ratio is lost to saturation. The defaults (scale 0.25) give 2.5 m/s at control_hz 10: the
-// bundled Stroembom scenarios run the control loop at 2 Hz (0.5 m/s sheep, 0.75 m/s shepherd).
+// and delta * scale * control_hz should stay well below the wheel limit, or the published
+// speed ratio is lost to saturation and differential-drive robots slow down in every turn
+// (wheel headroom, drive.hpp). The defaults (scale 0.25) give 2.5 m/s at control_hz 10:
+// scenarios/strombom-N50.yaml runs the control loop at 2 Hz (0.5 m/s sheep, 0.75 m/s
+// shepherd, 1 m/s wheels); scenarios/strombom-2014.yaml at 1 Hz with scale 1 (one model
+// step per tick, positions in model units, 1 and 1.5 m/s against a 2 m/s limit).
 
 #include <span>
 #include <string>
