@@ -544,7 +544,8 @@ DriveCommand ShepherdTeam::navigate(Tick& tick, std::size_t s) {
     desired = velocityToPoint(self, aim, params.speed, params.drive);
   }
   const AvoidancePush push = rangerPush(obs.pose, obs.ranger, obs.body_radius, params.avoidance);
-  return driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive, params.drive);
+  return driveToward(obs.pose, avoidObstacles(desired, push, params.avoidance), obs.drive, params.drive,
+                     obs.wheels, obs.control_period);
 }
 
 }  // namespace behaviors

@@ -12,9 +12,12 @@
 //   speed [m/s] = model units per tick * scale * control_hz
 // Everything else (herd, goto, avoidance, drive) is in SI units.
 // Choosing the scale: ra * scale should exceed a sheep's diameter (the robots touch below it),
-// and delta * scale * control_hz should stay below the wheel limit, or the published speed
-// ratio is lost to saturation. The defaults (scale 0.25) give 2.5 m/s at control_hz 10: the
-// bundled Stroembom scenarios run the control loop at 2 Hz (0.5 m/s sheep, 0.75 m/s shepherd).
+// and delta * scale * control_hz should stay well below the wheel limit, or the published
+// speed ratio is lost to saturation and differential-drive robots slow down in every turn
+// (wheel headroom, drive.hpp). The defaults (scale 0.25) give 2.5 m/s at control_hz 10:
+// scenarios/strombom-N50.yaml runs the control loop at 2 Hz (0.5 m/s sheep, 0.75 m/s
+// shepherd, 1 m/s wheels); scenarios/strombom-2014.yaml at 1 Hz with scale 1 (one model
+// step per tick, positions in model units, 1 and 1.5 m/s against a 2 m/s limit).
 
 #include <span>
 #include <string>
@@ -62,12 +65,16 @@ inline std::span<const Choice<NearSheep>> choices(NearSheep) { return kNearSheep
 /// Ranger-based obstacle avoidance (every behaviour, highest priority). Distances are
 /// clearances: ranger distance from the robot's centre minus its body radius.
 struct AvoidanceParams {
+  /// Off: the ranger readings are ignored and the behaviour's velocity goes to the drive
+  /// unchanged (the bodies still collide).
+  bool enabled = true;
   double distance = 0.4;   ///< m, clearance below which a reading pushes the robot away
   double critical = 0.1;   ///< m, clearance below which avoidance overrides everything
   double weight = 1.5;     ///< push at `critical`, relative to the desired speed
 
   template <class V>
   void describe(V& v) {
+    v.field("enabled", enabled, "", "avoid what the ranger sees (false: ignore it; bodies still collide)");
     v.field("distance", distance, "m", "clearance below which a ranger reading repels", Limits::nonNegative());
     v.field("critical", critical, "m", "clearance below which avoidance overrides every other goal", Limits::nonNegative());
     v.field("weight", weight, "", "repulsion at the critical clearance, relative to the desired speed", Limits::nonNegative());
@@ -78,14 +85,16 @@ struct AvoidanceParams {
   }
 };
 
-/// The shared (v, omega) mapping (drive.hpp): turn-then-go.
+/// The shared (v, omega) mapping (drive.hpp): turn-then-go, never past the heading.
 struct DriveParams {
-  double turn_gain = 3.0;    ///< 1/s, omega = turn_gain * heading error (then saturated)
+  /// 1/s, omega = turn_gain * heading error, then saturated, and lowered where the wheels
+  /// would turn the robot past the desired heading (drive.hpp).
+  double turn_gain = 3.0;
   double arrive_gain = 1.0;  ///< 1/s, speed toward a target point is at most arrive_gain * distance
 
   template <class V>
   void describe(V& v) {
-    v.field("turn_gain", turn_gain, "1/s", "turn rate per radian of heading error", Limits::positive());
+    v.field("turn_gain", turn_gain, "1/s", "turn rate per radian of heading error (lowered where it would turn past the heading)", Limits::positive());
     v.field("arrive_gain", arrive_gain, "1/s", "speed per metre of distance when arriving at a point", Limits::positive());
   }
 };
@@ -108,7 +117,7 @@ struct SheepModelParams {
   double wander_turn = 0.5;   ///< rad, `wander` picks a heading uniformly within +-wander_turn of its own
   /// Walls and obstacles. Tighter than the shepherds' default because the ranger also
   /// sees the neighbours, which the model's own repulsion (ra) already handles.
-  AvoidanceParams avoidance{.distance = 0.15, .critical = 0.05, .weight = 1.5};
+  AvoidanceParams avoidance{.enabled = true, .distance = 0.15, .critical = 0.05, .weight = 1.5};
   DriveParams drive;          ///< heading -> (v, omega)
 
   template <class V>
