@@ -5,7 +5,7 @@
 # drive each flock through the gateway along its own A* route.
 # Sheep model scaled by 0.125 m per unit (ra = 0.25 m, above the 0.2 m sheep diameter;
 # rs = 8.1 m); at control_hz 4 the sheep flee at 0.5 m/s, the shepherds cruise at 0.8 m/s.
-# Success: all 120 sheep in the pen (seeds 1-10: 9 succeed, in 541-818 s; seed 4 ends with 118).
+# Success: all 120 sheep in the pen (seeds 1-10: 8 succeed, in 524-786 s; seeds 7 and 10 end with 119 and 118).
 world:
   size: [50, 50]
   physics_hz: 60

@@ -1,6 +1,6 @@
 # An open 50 x 50 m field: 50 sheep scattered uniformly (Stroembom model, 0.25 m per unit,
 # n_nearest 35), one Stroembom shepherd that sees the whole field collecting and driving them
-# into a 12 x 12 m pen in the bottom-left corner (seeds 1-8 all succeed, in 536-1497 s).
+# into a 12 x 12 m pen in the bottom-left corner (seeds 1-8 all succeed, in 459-660 s).
 world:
   size: [50, 50]
   physics_hz: 60

@@ -3,7 +3,7 @@
 # (one labelling of the union of their views every tick) and surround a flock in an arc
 # formation instead of a line. Compare with paper-40x40 (individual views, line formation).
 # At tick 0 the truth rule finds the three flocks for seeds 1-10, as in paper-40x40.
-# Seeds 1-9 succeed (365-616 s of simulated time); seed 10 reaches the 1200 s time limit.
+# Seeds 1-10 all succeed (344-871 s of simulated time).
 world:
   size: [40, 40]
   physics_hz: 60

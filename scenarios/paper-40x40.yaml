@@ -9,7 +9,7 @@
 # The three flocks are 20 sheep each with a 0.3 m spread: at tick 0 each is one flock under the
 # truth rule (connected components of all sheep within the 1 m comm range), 3 flocks for seeds
 # 1-10 (tests/study/compare_runs_test.cpp checks it).
-# Seeds 1-10 all bring the three flocks in (306-566 s of simulated time).
+# Seeds 1-10 all bring the three flocks in (297-559 s of simulated time).
 # Ten seeds: for s in $(seq 1 10); do herdsim run scenarios/paper-40x40.yaml --seed $s --out runs/paper-$s --quiet; done
 world:
   size: [40, 40]
