@@ -9,7 +9,9 @@
 # What differs from the model, and what it does (measured in docs/strombom-2014.md):
 #   walls       a 150 x 150 u (37.5 m) box instead of an unbounded plane: sheep that flee
 #               into a wall or a corner stop there, and a shepherd that stops within
-#               3 ra of them (the rule) can stand still for good;
+#               3 ra of them (the rule) can stand still for good; the walls also keep a
+#               herd that breaks up from scattering, so some runs below the threshold
+#               still succeed (7/20 at N = 20, n = 5, where the model fails);
 #   start       sheep uniform in [48, 120]^2 u, the shepherd in the far corner behind them
 #               (not at the goal); the goal disc (radius 24 u) in the near corner;
 #   success     all 50 sheep inside the goal disc (goal.test all_inside), not the centre of
@@ -17,7 +19,7 @@
 #   robots      bodies 1.6 u wide against ra = 2 u, so the sheep crowd and push; turn-then-go
 #               sheep cover less than delta in a step that changes their heading.
 # Ten seeds: for s in $(seq 1 10); do herdsim run scenarios/strombom-N50.yaml --seed $s --out runs/n50-$s --quiet; done
-# Its success map: scenarios/sweeps/strombom-n-vs-N.yaml.
+# Its success map: scenarios/sweeps/strombom-n-vs-N.yaml (docs/strombom-2014.md, map 3).
 world:
   size: [37.5, 37.5]
   physics_hz: 60
