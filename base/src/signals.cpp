@@ -16,6 +16,8 @@ std::atomic<int> g_signals{0};
 const char* g_repeat_message = nullptr;
 std::size_t g_repeat_length = 0;
 int g_wake[2] = {-1, -1};
+// A StopSignals is alive: only then does throwIfStopRequested() look at g_stop.
+std::atomic<bool> g_active{false};
 
 bool ensureWakePipe() {
   if (g_wake[0] >= 0) return true;
@@ -67,9 +69,11 @@ StopSignals::StopSignals(const char* repeat_message) {
   g_repeat_length = repeat_message != nullptr ? std::strlen(repeat_message) : 0;
   old_int_ = install(SIGINT, onStopSignal, 0);
   old_term_ = install(SIGTERM, onStopSignal, 0);
+  g_active.store(true);
 }
 
 StopSignals::~StopSignals() {
+  g_active.store(false);
   ::sigaction(SIGINT, &old_int_, nullptr);
   ::sigaction(SIGTERM, &old_term_, nullptr);
 }
@@ -81,6 +85,11 @@ int StopSignals::stopSignal() { return g_stop.load(); }
 void StopSignals::reset() {
   g_stop.store(0);
   g_signals.store(0);
+}
+
+void throwIfStopRequested() {
+  if (!g_active.load(std::memory_order_relaxed)) return;
+  if (const int signal = g_stop.load(std::memory_order_relaxed); signal != 0) throw StopRequested(signal);
 }
 
 ChildSignalWake::ChildSignalWake() {

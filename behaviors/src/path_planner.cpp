@@ -7,6 +7,8 @@
 #include <queue>
 #include <tuple>
 
+#include "base/signals.hpp"
+
 namespace behaviors {
 namespace {
 
@@ -66,17 +68,29 @@ int nearestFreeCell(const OccupancyGrid& grid, int cx, int cy) {
   const int max_r = std::max(grid.width, grid.height);
   int best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
+  const auto consider = [&](int x, int y) {
+    if (grid.blocked(x, y)) return;
+    const double d2 = static_cast<double>(x - cx) * (x - cx) + static_cast<double>(y - cy) * (y - cy);
+    const int index = y * grid.width + x;
+    if (d2 < best_d2 || (d2 == best_d2 && index < best)) {
+      best_d2 = d2;
+      best = index;
+    }
+  };
   for (int r = 1; r <= max_r; ++r) {
     if (static_cast<double>(r) * r > best_d2) break;
-    for (int y = cy - r; y <= cy + r; ++y) {
-      for (int x = cx - r; x <= cx + r; ++x) {
-        if (std::max(std::abs(x - cx), std::abs(y - cy)) != r || grid.blocked(x, y)) continue;
-        const double d2 = static_cast<double>(x - cx) * (x - cx) + static_cast<double>(y - cy) * (y - cy);
-        const int index = y * grid.width + x;
-        if (d2 < best_d2 || (d2 == best_d2 && index < best)) {
-          best_d2 = d2;
-          best = index;
-        }
+    // A fully blocked grid searches every ring: let a stop signal end that.
+    base::throwIfStopRequested();
+    // Only the ring's cells that lie on the grid (off-grid cells are blocked): the work per
+    // ring is its perimeter clipped to the grid, not the (2r + 1)^2 square around it.
+    const int y0 = std::max(cy - r, 0), y1 = std::min(cy + r, grid.height - 1);
+    const int x0 = std::max(cx - r, 0), x1 = std::min(cx + r, grid.width - 1);
+    for (int y = y0; y <= y1; ++y) {
+      if (y == cy - r || y == cy + r) {
+        for (int x = x0; x <= x1; ++x) consider(x, y);
+      } else {
+        if (cx - r >= 0) consider(cx - r, y);
+        if (cx + r < grid.width) consider(cx + r, y);
       }
     }
   }

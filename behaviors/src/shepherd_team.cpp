@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
+#include "base/signals.hpp"
 #include "behaviors/avoidance.hpp"
 #include "behaviors/drive.hpp"
 #include "behaviors/formation.hpp"
@@ -75,10 +79,42 @@ void unite(TeamFlock& into, const TrackedFlock& flock) {
 Vec2 freePointToward(const OccupancyGrid* grid, Vec2 point, Vec2 toward) {
   if (grid == nullptr || grid->empty() || !grid->blockedAt(point)) return point;
   const double length = distance(point, toward);
+  if (!std::isfinite(length)) return point;
   const double step = 0.5 * grid->cell_size;
   const Vec2 dir = unit(toward - point);
-  for (double t = step; t <= length; t += step) {
-    const Vec2 q = point + t * dir;
+  // A segment no longer than the grid's perimeter in half cells: walk it all (the usual case).
+  const double max_steps = 4.0 * (static_cast<double>(grid->width) + static_cast<double>(grid->height)) + 16.0;
+  if (length / step <= max_steps) {
+    for (double t = step; t <= length; t += step) {
+      const Vec2 q = point + t * dir;
+      if (!grid->blockedAt(q)) return q;
+    }
+    return point;
+  }
+  // A longer one (a point far off the arena): off the grid everything is blocked, so only
+  // the samples inside the grid's rectangle can be free. Clip the segment to it (slab
+  // method) and walk that part only, so the walk stays bounded by the grid's size.
+  double t0 = step, t1 = length;
+  const double lo[2] = {grid->origin.x, grid->origin.y};
+  const double hi[2] = {grid->origin.x + grid->width * grid->cell_size, grid->origin.y + grid->height * grid->cell_size};
+  const double from[2] = {point.x, point.y};
+  const double along[2] = {dir.x, dir.y};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (along[axis] == 0.0) {
+      if (from[axis] < lo[axis] || from[axis] > hi[axis]) return point;
+      continue;
+    }
+    double a = (lo[axis] - from[axis]) / along[axis], b = (hi[axis] - from[axis]) / along[axis];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  if (!(t0 <= t1)) return point;
+  // Counted, not accumulated: at t ~ 1e20 adding a step would change nothing.
+  const double first = std::ceil(t0 / step) * step;
+  const double samples = std::floor((t1 - first) / step) + 1.0;
+  for (double j = 0.0; j < std::min(samples, max_steps); j += 1.0) {
+    const Vec2 q = point + (first + j * step) * dir;
     if (!grid->blockedAt(q)) return q;
   }
   return point;
@@ -90,9 +126,21 @@ std::vector<Vec2> lookoutPoints(Vec2 arena, double vision_radius) {
   // A cell of side a x b has half-diagonal sqrt(a^2 + b^2) / 2; square cells of side
   // 0.9 * sqrt(2) * vision keep it at 0.9 * vision.
   const double side = 0.9 * std::sqrt(2.0) * vision_radius;
-  const int nx = std::max(1, static_cast<int>(std::ceil(arena.x / side - 1e-9)));
-  const int ny = std::max(1, static_cast<int>(std::ceil(arena.y / side - 1e-9)));
+  const double cols = std::ceil(arena.x / side - 1e-9), rows = std::ceil(arena.y / side - 1e-9);
+  // A lattice larger than this (a vision radius tiny against the arena) would take
+  // gigabytes: refuse it rather than cast a huge count to int or exhaust memory.
+  if (!(cols * rows <= kMaxLookoutPoints)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", cols * rows);
+    throw std::length_error(std::string("shepherds.vision_radius: the exploration lattice would need ") + count +
+                            " lookout points (more than " + std::to_string(static_cast<long>(kMaxLookoutPoints)) +
+                            "): raise the vision radius or set shepherds.params.explore: false");
+  }
+  const int nx = std::max(1, static_cast<int>(cols));
+  const int ny = std::max(1, static_cast<int>(rows));
+  points.reserve(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
   for (int j = 0; j < ny; ++j) {
+    base::throwIfStopRequested();
     for (int k = 0; k < nx; ++k) {
       const int i = j % 2 == 0 ? k : nx - 1 - k;
       points.push_back({(i + 0.5) * arena.x / nx, (j + 0.5) * arena.y / ny});

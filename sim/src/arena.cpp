@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/signals.hpp"
 #include "sim/bitmap_boxes.hpp"
 #include "sim/image_io.hpp"
 #include "world_impl.hpp"
@@ -168,9 +169,13 @@ behaviors::OccupancyGrid plannerGrid(const StaticGeometry& statics, const Scenar
                                      double robot_radius) {
   behaviors::OccupancyGrid grid;
   const Vec2 size = scenario.world.size;
-  // About 0.25 m cells, coarser when the arena would need more than 2^20 of them.
+  // About 0.25 m cells, coarser when the arena would need more than 2^20 of them. Counted in
+  // whole cells (a 1e12 x 20 m arena is 1e12/cell x 1 cells, not 1e12/cell x 20/cell).
+  if (!(size.x > 0.0 && size.y > 0.0 && std::isfinite(size.x * size.y))) {
+    throw std::runtime_error("world.size: the arena must have a finite, positive area for path planning");
+  }
   double cell = 0.25;
-  while ((size.x / cell) * (size.y / cell) > double(1 << 20)) cell *= 2.0;
+  while (std::ceil(size.x / cell) * std::ceil(size.y / cell) > double(1 << 20)) cell *= 2.0;
   grid.cell_size = cell;
   grid.width = static_cast<int>(std::ceil(size.x / cell));
   grid.height = static_cast<int>(std::ceil(size.y / cell));
@@ -180,6 +185,7 @@ behaviors::OccupancyGrid plannerGrid(const StaticGeometry& statics, const Scenar
   // Only obstacles inside the arena matter: cells off the grid count as blocked already.
   bool any = false;
   for (int cy = 0; cy < grid.height; ++cy) {
+    base::throwIfStopRequested();
     for (int cx = 0; cx < grid.width; ++cx) {
       const Vec2 c = grid.centreOf(cx, cy);
       // Shrunk by Box2D's polygon skin so that a cell merely touching an obstacle stays free.

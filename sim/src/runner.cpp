@@ -16,6 +16,7 @@
 
 #include "base/json_writer.hpp"
 #include "base/number_text.hpp"
+#include "base/signals.hpp"
 #include "flockid/metrics.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/scenario_loader.hpp"
@@ -155,6 +156,7 @@ std::string_view outcomeName(RunOutcome outcome) {
     case RunOutcome::Success: return "success";
     case RunOutcome::TimeLimit: return "time_limit";
     case RunOutcome::Interrupted: return "interrupted";
+    case RunOutcome::Diverged: return "diverged";
   }
   return "?";
 }
@@ -250,9 +252,16 @@ RunResult Runner::run() {
   ProgressReporter progress(options_.progress, world_.scenario().run.time_limit, options_.progress_stream);
   const auto start = Clock::now();
   const auto stopRequested = [&] { return options_.stop != nullptr && options_.stop->load() != 0; };
+  int stopped_inside_tick = 0;  // a loop inside the tick saw the signal (StopRequested)
   while (!world_.done()) {
     if (stopRequested()) break;
-    const TickReport report = world_.controlTick();
+    TickReport report;
+    try {
+      report = world_.controlTick();
+    } catch (const base::StopRequested& stop) {
+      stopped_inside_tick = stop.signal();
+      break;
+    }
     result.sense.add(report.phases.sense_us);
     if (report.identified) {
       result.identify.add(report.phases.identify_us);
@@ -276,9 +285,13 @@ RunResult Runner::run() {
       result.time_to_goal = world_.time();
       break;
     case Outcome::TimeLimit: result.outcome = RunOutcome::TimeLimit; break;
+    case Outcome::Diverged:
+      result.outcome = RunOutcome::Diverged;
+      result.error = world_.divergence();
+      break;
     case Outcome::Running:
       result.outcome = RunOutcome::Interrupted;
-      result.signal = options_.stop != nullptr ? options_.stop->load() : 0;
+      result.signal = options_.stop != nullptr && options_.stop->load() != 0 ? options_.stop->load() : stopped_inside_tick;
       break;
   }
   for (auto& o : all) o->end(world_, result.outcome);
@@ -298,6 +311,7 @@ void Runner::writeSummary(const RunResult& r, bool running) const {
   j["seed"] = s.run.seed;
   j["outcome"] = running ? "running" : std::string(outcomeName(r.outcome));
   if (r.outcome == RunOutcome::Interrupted && !running) j["interrupted_by"] = signalName(r.signal);
+  if (r.outcome == RunOutcome::Diverged && !running) j["error"] = r.error;
   j["time_to_goal_s"] = r.time_to_goal;
   j["ticks"] = r.ticks;
   j["sim_time_s"] = r.sim_time;

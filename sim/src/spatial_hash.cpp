@@ -1,9 +1,9 @@
 #include "sim/spatial_hash.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace sim {
 
@@ -21,16 +21,20 @@ constexpr Closer closer{};
 
 int SpatialHash::cellX(double x) const {
   const double c = std::floor((x - min_x_) * inv_cell_);
-  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
+  // NaN (an inf radius around an inf centre) goes to cell 0: casting it to int is undefined.
+  if (!(c > 0.0)) return 0;
+  return c >= static_cast<double>(nx_ - 1) ? nx_ - 1 : static_cast<int>(c);
 }
 
 int SpatialHash::cellY(double y) const {
   const double c = std::floor((y - min_y_) * inv_cell_);
-  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
+  // NaN (an inf radius around an inf centre) goes to cell 0: casting it to int is undefined.
+  if (!(c > 0.0)) return 0;
+  return c >= static_cast<double>(ny_ - 1) ? ny_ - 1 : static_cast<int>(c);
 }
 
 void SpatialHash::build(std::span<const flockid::Vec2> points, double cell_size) {
-  assert(cell_size > 0.0);
+  if (!(cell_size > 0.0) || !std::isfinite(cell_size)) throw std::domain_error("SpatialHash: cell size is not a positive finite number");
   points_ = points;
   const std::size_t n = points.size();
   if (n == 0) {
@@ -45,13 +49,19 @@ void SpatialHash::build(std::span<const flockid::Vec2> points, double cell_size)
   min_x_ = points[0].x;
   min_y_ = points[0].y;
   for (const auto& p : points) {
-    assert(std::isfinite(p.x) && std::isfinite(p.y));
+    // A NaN would slip past min/max, and an inf extent would keep the loop below doubling
+    // the cell for ever (checked in release builds: it used to hang runs).
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw std::domain_error("SpatialHash: a point is not finite");
     min_x_ = std::min(min_x_, p.x);
     min_y_ = std::min(min_y_, p.y);
     max_x = std::max(max_x, p.x);
     max_y = std::max(max_y, p.y);
   }
   // Cap the cell count near 4 per point: a sparse or spread-out set gets coarser cells.
+  // With a finite extent the doubling ends, at the latest when the cell reaches inf.
+  if (!std::isfinite(max_x - min_x_) || !std::isfinite(max_y - min_y_)) {
+    throw std::domain_error("SpatialHash: the points span more than a double can hold");
+  }
   const double cap = 4.0 * static_cast<double>(n) + 16.0;
   cell_ = cell_size;
   for (;;) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <numbers>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "flockid/truth.hpp"
@@ -188,17 +189,32 @@ void World::Impl::updateState() {
   velocities.resize(total);
   in_goal = 0;
   flockid::Vec2 sum{0.0, 0.0};
+  std::size_t diverged = total;  // first robot whose pose is not finite
   for (std::size_t r = 0; r < total; ++r) {
     const b2Body* body = robots[r].body;
     const b2Vec2 p = body->GetPosition();
     const b2Vec2 v = body->GetLinearVelocity();
     poses[r] = {p.x, p.y, std::remainder(static_cast<double>(body->GetAngle()), 2.0 * std::numbers::pi)};
     velocities[r] = {v.x, v.y};
+    // Box2D's floats summed in double cannot overflow: the sum is finite iff all three are.
+    if (diverged == total && !std::isfinite(poses[r].x + poses[r].y + poses[r].theta)) diverged = r;
     if (r >= static_cast<std::size_t>(sheep_count)) continue;
     if (goal.contains(poses[r].position())) ++in_goal;
     sum = {sum.x + poses[r].x, sum.y + poses[r].y};
   }
   if (outcome != Outcome::Running) return;
+  if (diverged != total) {
+    // Going on would feed NaN to every sensor and behaviour (the spatial hash cannot bucket
+    // it): stop here, with a message for the user.
+    const bool sheep = diverged < static_cast<std::size_t>(sheep_count);
+    const std::size_t index = sheep ? diverged : diverged - static_cast<std::size_t>(sheep_count);
+    char text[256];
+    std::snprintf(text, sizeof text, "%s %zu has a non-finite pose (%g, %g, %g) after tick %lld", sheep ? "sheep" : "shepherd",
+                  index, poses[diverged].x, poses[diverged].y, poses[diverged].theta, static_cast<long long>(tick));
+    divergence = text;
+    outcome = Outcome::Diverged;
+    return;
+  }
   bool delivered = false;
   if (sheep_count > 0) {
     switch (scenario.goal.test) {
@@ -232,6 +248,7 @@ const behaviors::GoalRegion& World::goal() const { return impl_->goal; }
 int World::sheepInGoal() const { return impl_->in_goal; }
 bool World::done() const { return impl_->outcome != Outcome::Running; }
 Outcome World::outcome() const { return impl_->outcome; }
+std::string World::divergence() const { return impl_->divergence; }
 const Identification& World::identification() const { return impl_->identification; }
 std::span<const behaviors::ShepherdMode> World::shepherdModes() const { return impl_->modes; }
 std::span<const double> World::shepherdPathLengths() const { return impl_->shepherd_path; }

@@ -77,6 +77,7 @@ struct World::Impl {
   std::int64_t tick = 0;
   int in_goal = 0;
   Outcome outcome = Outcome::Running;
+  std::string divergence;  // World::divergence()
   std::vector<behaviors::Pose> poses;
   std::vector<flockid::Vec2> velocities;
   // Per shepherd: m driven so far, summed over physics steps (a control-rate chord would

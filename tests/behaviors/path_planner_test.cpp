@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -137,6 +138,45 @@ TEST(PathPlanner, MatchesDijkstraOnRandomGrids) {
   }
   EXPECT_GT(found, 10);
   EXPECT_GT(unreachable, 3);
+}
+
+// nearestFreeCell against every cell of the grid (the brute-force definition: least
+// Euclidean distance, ties the lowest index), from points on and off the grid, dense and
+// sparse grids.
+TEST(PathPlanner, NearestFreeCellMatchesBruteForce) {
+  base::Rng rng(15, 0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int w = 1 + static_cast<int>(rng.below(30)), h = 1 + static_cast<int>(rng.below(30));
+    OccupancyGrid g = emptyGrid(w, h);
+    const double density = trial % 4 == 0 ? 0.99 : rng.uniform();
+    for (auto& c : g.occupied) c = rng.uniform() < density ? 1 : 0;
+    const int cx = static_cast<int>(rng.below(static_cast<std::uint64_t>(w + 10))) - 5;
+    const int cy = static_cast<int>(rng.below(static_cast<std::uint64_t>(h + 10))) - 5;
+    const int qx = std::clamp(cx, 0, w - 1), qy = std::clamp(cy, 0, h - 1);
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        if (g.blocked(x, y)) continue;
+        const double d2 = static_cast<double>(x - qx) * (x - qx) + static_cast<double>(y - qy) * (y - qy);
+        if (d2 < best_d2) {  // raster order: the first of equal distances has the lowest index
+          best_d2 = d2;
+          best = y * w + x;
+        }
+      }
+    }
+    EXPECT_EQ(nearestFreeCell(g, cx, cy), best) << trial;
+  }
+}
+
+// Issue 15, finding 5: `world.size: [1e12, 20]` gave a 1e6 x 1 grid, all blocked, and the
+// search walked (2r + 1)^2 cells per ring: ~1e18 steps. Rings are clipped to the grid now.
+TEST(PathPlanner, NearestFreeCellOnAHugeBlockedGridEnds) {
+  OccupancyGrid g = emptyGrid(1 << 20, 1);
+  std::fill(g.occupied.begin(), g.occupied.end(), 1);
+  EXPECT_EQ(nearestFreeCell(g, 5, 0), -1);
+  g.occupied.back() = 0;
+  EXPECT_EQ(nearestFreeCell(g, 5, 0), (1 << 20) - 1);
 }
 
 TEST(PathPlanner, StartInsideAnInflatedMarginStartsFromTheNearestFreeCell) {

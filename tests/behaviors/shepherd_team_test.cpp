@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "base/rng.hpp"
+#include "base/signals.hpp"
 #include "behaviors/formation.hpp"
 #include "behaviors/path_planner.hpp"
 #include "behaviors/vec_math.hpp"
@@ -353,6 +357,55 @@ TEST(ShepherdTeam, BlockedTargetsMoveTowardTheFlockUntilFree) {
   EXPECT_LT(p.y, 11.0);
   EXPECT_EQ(freePointToward(&grid, {5.0, 3.0}, {5.0, 14.0}), (Vec2{5.0, 3.0}));
   EXPECT_EQ(freePointToward(nullptr, {5.0, 10.2}, {5.0, 14.0}), (Vec2{5.0, 10.2}));
+}
+
+// Issue 15, finding 1: a point 1e20 m off the grid walked ~1e21 half-cell steps per tick.
+// Far points now walk only the part of the segment over the grid; the result is the one the
+// plain walk (samples at k half cells) finds.
+TEST(ShepherdTeam, FreePointTowardFromFarOffTheGridIsBoundedAndMatchesThePlainWalk) {
+  OccupancyGrid grid;
+  grid.width = grid.height = 40;
+  grid.cell_size = 0.5;
+  grid.occupied.assign(40 * 40, 0);
+  for (int x = 0; x < 40; ++x) grid.occupied[static_cast<std::size_t>(5) * 40 + x] = 1;  // wall y in [2.5, 3)
+  const Vec2 toward{10.3, 17.0};
+  for (const Vec2 from : {Vec2{10.3, -5000.0}, Vec2{-3000.0, -4000.0}, Vec2{10.3, 2.7}}) {
+    const double step = 0.25, length = distance(from, toward);
+    const Vec2 dir = unit(toward - from);
+    Vec2 expected = from;
+    for (double k = 1; k * step <= length; ++k) {
+      if (!grid.blockedAt(from + (k * step) * dir)) {
+        expected = from + (k * step) * dir;
+        break;
+      }
+    }
+    const Vec2 got = freePointToward(&grid, from, toward);
+    EXPECT_NEAR(got.x, expected.x, 1e-6) << from.x << "," << from.y;
+    EXPECT_NEAR(got.y, expected.y, 1e-6) << from.x << "," << from.y;
+    EXPECT_FALSE(grid.blockedAt(got));
+  }
+  // 1e20 m away (the reproducer): returns at once, on the grid.
+  const Vec2 far = freePointToward(&grid, {1e20, 1e20}, {10.0, 10.0});
+  EXPECT_TRUE(far == (Vec2{1e20, 1e20}) || !grid.blockedAt(far));
+  // Pointing away from the grid: nothing free on the way.
+  EXPECT_EQ(freePointToward(&grid, {-1e6, 5.0}, {-2e6, 5.0}), (Vec2{-1e6, 5.0}));
+}
+
+// Issue 15, finding 5: vision_radius 1e-3 built a 2.5e8-point lattice (> 2 GB).
+TEST(ShepherdTeam, LookoutLatticeIsBoundedAndHonoursStopSignals) {
+  EXPECT_THROW(lookoutPoints({20, 20}, 1e-3), std::length_error);
+  try {
+    lookoutPoints({20, 20}, 1e-3);
+  } catch (const std::length_error& e) {
+    EXPECT_NE(std::string(e.what()).find("shepherds.vision_radius"), std::string::npos) << e.what();
+  }
+  // Under the cap: built, cells of side 0.9 sqrt(2) vision as documented.
+  const double per_side = std::ceil(20.0 / (0.9 * std::sqrt(2.0) * 0.02) - 1e-9);
+  EXPECT_EQ(lookoutPoints({20, 20}, 0.02).size(), static_cast<std::size_t>(per_side * per_side));
+  base::StopSignals signals;
+  std::raise(SIGTERM);
+  EXPECT_THROW(lookoutPoints({20, 20}, 0.02), base::StopRequested);
+  base::StopSignals::reset();
 }
 
 TEST(ShepherdTeam, DrivesTheFlockAlongARouteWhenAWallHidesTheGoal) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "base/rng.hpp"
@@ -108,3 +110,32 @@ TEST(SpatialHash, SparseSetsGetCoarserCells) {
 
 }  // namespace
 }  // namespace sim
+
+namespace {
+
+// Issue 15, finding 1: an inf or NaN point made build() double its cell for ever (the assert
+// that should have caught it is compiled out in release builds).
+TEST(SpatialHash, NonFinitePointsAreRefusedNotLoopedOn) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  sim::SpatialHash hash;
+  for (const flockid::Vec2 bad : {flockid::Vec2{inf, 0.0}, flockid::Vec2{0.0, -inf}, flockid::Vec2{nan, 1.0},
+                                  flockid::Vec2{1.0, nan}}) {
+    const std::vector<flockid::Vec2> points = {{0.0, 0.0}, bad, {2.0, 3.0}};
+    EXPECT_THROW(hash.build(points, 1.0), std::domain_error);
+  }
+  // Finite points whose span overflows a double.
+  const std::vector<flockid::Vec2> wide = {{-1.7e308, 0.0}, {1.7e308, 0.0}};
+  EXPECT_THROW(hash.build(wide, 1.0), std::domain_error);
+  EXPECT_THROW(hash.build(std::vector<flockid::Vec2>{{0.0, 0.0}}, nan), std::domain_error);
+  // Huge but finite: builds, and queries (even with an infinite radius) still work.
+  const std::vector<flockid::Vec2> spread = {{-1e300, 0.0}, {1e300, 5.0}, {0.0, 0.0}};
+  hash.build(spread, 1.0);
+  std::vector<sim::HashHit> hits;
+  hash.withinRadius({0.0, 0.0}, inf, -1, hits);
+  EXPECT_EQ(hits.size(), 3u);
+  hash.withinRadius({nan, 0.0}, 1.0, -1, hits);
+  EXPECT_TRUE(hits.empty());
+}
+
+}  // namespace

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <exception>
 
 namespace base {
 
@@ -32,6 +33,25 @@ class StopSignals {
  private:
   struct sigaction old_int_{}, old_term_{};
 };
+
+/// Thrown by throwIfStopRequested(): a loop deep inside a step saw a stop signal and gave
+/// up its work. Whoever catches it (sim::Runner) ends the run as interrupted by signal().
+class StopRequested : public std::exception {
+ public:
+  /// For `signal` (SIGINT, SIGTERM).
+  explicit StopRequested(int signal) : signal_(signal) {}
+  /// The signal that asked to stop.
+  int signal() const { return signal_; }
+  const char* what() const noexcept override { return "stopped by a signal"; }
+
+ private:
+  int signal_;
+};
+
+/// Throws StopRequested when a StopSignals has recorded a signal; one relaxed atomic load
+/// otherwise. Loops whose length an input decides (lattices, grids, ray walks) call it so
+/// that SIGINT/SIGTERM stop them too, not only the run loop between ticks.
+void throwIfStopRequested();
 
 /// While it lives, SIGCHLD wakes signalWakeFd(), so that a loop waiting for children in
 /// poll() notices an exit at once. Restores the previous handler on destruction.

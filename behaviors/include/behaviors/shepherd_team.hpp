@@ -124,7 +124,13 @@ class ShepherdTeam {
 /// `vision_radius` m: the centres of an nx x ny grid of equal cells, with nx and ny the
 /// fewest for which every point of a cell lies within 0.9 vision_radius of its centre.
 /// Rows go back and forth (boustrophedon) from the bottom-left. Empty when the arena is 0.
+/// Throws std::length_error naming shepherds.vision_radius when the lattice would exceed
+/// kMaxLookoutPoints; honours a stop signal while it builds (base::throwIfStopRequested).
 std::vector<Vec2> lookoutPoints(Vec2 arena, double vision_radius);
+
+/// Most lookout points lookoutPoints() builds (16 MiB of them): far beyond any arena a
+/// shepherd can sweep, small enough that memory stays bounded.
+inline constexpr double kMaxLookoutPoints = 1 << 20;
 
 /// Aim point that takes a robot at `self` to `target` around the disc (`centre`, `radius`)
 /// instead of through it: `target` itself when the segment clears the disc, else a point past
@@ -134,6 +140,7 @@ Vec2 aroundDisc(Vec2 self, Vec2 target, Vec2 centre, double radius, double margi
 
 /// `point` when it is free on `grid` (or there is no grid), else the first free point on the
 /// segment from `point` toward `toward` (sampled every half cell); `point` when none is.
+/// Work is bounded by the grid's size however far `point` lies off the grid.
 Vec2 freePointToward(const OccupancyGrid* grid, Vec2 point, Vec2 toward);
 
 /// Seats per flock: the first m = min(seats, F) flocks (already ranked) get one each, the

@@ -12,7 +12,8 @@
 //                   row goes to the file with one write(), so the file only holds whole rows
 //   trajectory.bin  when output.trajectory: see trajectory.hpp (tick 0 = the initial state)
 //   summary.json    written atomically before the first tick (outcome "running") and again
-//                   when the run ends or is stopped (outcome success | time_limit | interrupted)
+//                   when the run ends or is stopped (outcome success | time_limit |
+//                   interrupted | diverged, the last with an "error" saying which robot)
 
 #include <atomic>
 #include <cstdint>
@@ -35,9 +36,12 @@ enum class RunOutcome {
   Success,      ///< run.goal_fraction of the sheep reached the goal
   TimeLimit,    ///< run.time_limit elapsed first
   Interrupted,  ///< stopped by RunOptions::stop (SIGINT/SIGTERM)
+  /// A robot's pose became non-finite (World::divergence()): the run stopped with an error;
+  /// RunResult::error says which robot and when.
+  Diverged,
 };
 
-/// "success", "time_limit" or "interrupted", as written in summary.json.
+/// "success", "time_limit", "interrupted" or "diverged", as written in summary.json.
 std::string_view outcomeName(RunOutcome outcome);
 
 /// Something that runs after every control tick (metrics, trajectory, frame export...).
@@ -65,7 +69,9 @@ struct RunOptions {
   ProgressMode progress = ProgressMode::None; ///< progress display on `progress_stream`
   std::FILE* progress_stream = stderr;        ///< where progress goes
   /// Polled after every tick: non-zero (the signal number) stops the run at the end of the
-  /// current tick with outcome Interrupted. May be null.
+  /// current tick with outcome Interrupted. May be null. Loops inside a tick that can run
+  /// long poll base::StopSignals themselves (base::throwIfStopRequested): the run then ends
+  /// Interrupted without finishing that tick.
   const std::atomic<int>* stop = nullptr;
 };
 
@@ -84,6 +90,7 @@ struct PhaseStats {
 struct RunResult {
   RunOutcome outcome = RunOutcome::TimeLimit;
   int signal = 0;                        ///< signal that interrupted the run (0: none)
+  std::string error;                     ///< why a Diverged run stopped (empty otherwise)
   std::int64_t ticks = 0;                ///< control ticks completed
   double sim_time = 0.0;                 ///< s, simulated
   std::optional<double> time_to_goal;    ///< s, simulated, when the goal was reached

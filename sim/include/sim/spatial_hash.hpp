@@ -27,7 +27,9 @@ class SpatialHash {
  public:
   /// Rebuilds the grid over `points` (kept by reference until the next build) with square
   /// cells of side `cell_size` (m, > 0); the side grows when the bounding box would need
-  /// more than 4 cells per point, so sparse sets stay cheap.
+  /// more than 4 cells per point, so sparse sets stay cheap. Throws std::domain_error when a
+  /// point is not finite or `cell_size` is not a positive finite number (the grid would have
+  /// no finite size: the World stops a run whose poses diverge before it gets here).
   void build(std::span<const flockid::Vec2> points, double cell_size);
 
   /// Appends to `out` every point with distance <= radius from `centre`, except `exclude`

@@ -101,6 +101,9 @@ enum class Outcome {
   Running,      ///< neither goal nor time limit reached
   GoalReached,  ///< the goal test passed: run.goal_fraction of the sheep inside the goal (all_inside), or their centre of mass (gcm_within)
   TimeLimit,    ///< run.time_limit of simulated time elapsed first
+  /// A robot's pose stopped being finite (NaN or inf, from a value too large for the
+  /// physics): the run cannot go on; World::divergence() says which robot and when.
+  Diverged,
 };
 
 /// Called at the end of the behaviours phase with the command of every robot (sheep then
@@ -159,8 +162,12 @@ class World {
   int sheepInGoal() const;
   /// True once the run is over (goal fraction reached or time limit).
   bool done() const;
-  /// Goal reached, time limit, or still running (goal takes precedence when both hold).
+  /// Goal reached, time limit, diverged, or still running (goal takes precedence over the
+  /// time limit when both hold). Checked after every physics phase.
   Outcome outcome() const;
+  /// Once outcome() is Diverged: which robot's pose stopped being finite, and at which tick
+  /// (e.g. "sheep 3 has a non-finite pose (nan, nan, nan) after tick 12"); empty otherwise.
+  std::string divergence() const;
 
   /// Ground truth: the one truth rule (flockid/truth.hpp: connected components of all sheep
   /// under flockid.comm_range, exact distances) for the current poses. Computed on first call
