@@ -76,7 +76,14 @@ void registerSweep(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", *out_dir, "Sweep directory (default: runs/sweep-<sweep file stem>)")->type_name("DIR");
   cmd->add_option("-j,--jobs", options->jobs,
                   "Runs at a time, each a child process (default: every core; with --mpi: 1 per rank)")
-      ->type_name("N");
+      ->type_name("N")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
+  cmd->add_option("--run-timeout", options->run_timeout_s,
+                  "Seconds of wall-clock time one run may take before it is stopped (SIGTERM, then SIGKILL "
+                  "after 10 s) and recorded failed; 0: no limit (default: 600 + 20 x the point's "
+                  "run.time_limit, at most a week)")
+      ->type_name("S")
+      ->check(CLI::Range(0.0, 1e9));
   cmd->add_flag("--resume", options->resume,
                 "Continue the sweep in DIR: skip finished runs, redo unfinished (.partial) ones");
   cmd->add_flag("--retry-failed", options->retry_failed,

@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -52,6 +53,13 @@ ChildExit exitOf(int status) {
 }  // namespace
 
 std::string ChildExit::describe() const {
+  if (timed_out_after_s > 0.0) {
+    ChildExit plain = *this;
+    plain.timed_out_after_s = 0.0;
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", timed_out_after_s);
+    return std::string("ran past its time limit of ") + limit + " s and was stopped (" + plain.describe() + ")";
+  }
   if (signal != 0) {
     const char* name = ::strsignal(signal);
     return "killed by signal " + std::to_string(signal) + (name ? std::string(" (") + name + ")" : std::string());

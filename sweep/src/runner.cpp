@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -101,10 +102,43 @@ std::optional<RunRecord> parseRunRecord(const std::string& text) {
   }
 }
 
+std::string damagedOutputs(const fs::path& dir) {
+  json summary;
+  try {
+    summary = json::parse(readText(dir / "summary.json"));
+  } catch (const std::exception&) {
+    return "summary.json is not valid JSON (truncated?)";
+  }
+  if (!summary.is_object()) return "summary.json is not a JSON object";
+  const auto outcome = summary.find("outcome");
+  if (outcome == summary.end() || !outcome->is_string()) return "summary.json has no outcome";
+  const std::string ended = outcome->get<std::string>();
+  if (ended != "success" && ended != "time_limit") return "summary.json says the run did not end (outcome " + ended + ")";
+  const auto rows = summary.find("metrics_rows");
+  if (rows == summary.end() || !rows->is_number_integer()) return "summary.json has no metrics_rows";
+  std::error_code ec;
+  if (!fs::is_regular_file(dir / "metrics.csv", ec)) return "metrics.csv is missing";
+  const std::string metrics = readText(dir / "metrics.csv");
+  if (metrics.empty() || metrics.back() != '\n') return "metrics.csv is empty or its last row is torn";
+  const auto lines = static_cast<std::int64_t>(std::count(metrics.begin(), metrics.end(), '\n'));
+  const std::int64_t expected = rows->get<std::int64_t>();
+  if (lines - 1 != expected) {
+    return "metrics.csv holds " + std::to_string(lines - 1) + " rows but summary.json says " + std::to_string(expected);
+  }
+  return "";
+}
+
 std::optional<RunRecord> readRunRecord(const fs::path& run_dir) {
   std::error_code ec;
   if (!fs::is_regular_file(run_dir / "run.json", ec)) return std::nullopt;
-  return parseRunRecord(readText(run_dir / "run.json"));
+  std::optional<RunRecord> record = parseRunRecord(readText(run_dir / "run.json"));
+  if (record && record->status == "ok") {
+    if (const std::string why = damagedOutputs(run_dir); !why.empty()) {
+      record->status = "failed";
+      record->error = "its outputs were damaged after it finished: " + why;
+    }
+  }
+  return record;
 }
 
 fs::path runDir(const fs::path& out_dir, const Plan& plan, const Run& run) {
@@ -131,6 +165,7 @@ ExecResult executeRuns(const Plan& plan, const fs::path& out_dir,
                             const std::function<std::optional<std::size_t>()>& next, const ExecOptions& options) {
   ExecResult result;
   ChildPool pool(options.jobs);
+  pool.setKillGrace(std::chrono::milliseconds(options.kill_grace_ms));
   const std::string host = options.worker.empty() ? base::hostName() : options.worker;
   bool exhausted = false;
   bool stopping = false;
@@ -144,7 +179,9 @@ ExecResult executeRuns(const Plan& plan, const fs::path& out_dir,
       if (!fs::is_regular_file(partial / name, ec)) missing += (missing.empty() ? "" : ", ") + name;
     }
     const bool interrupted = summaryUnfinished(partial);
-    const bool complete = exit.ok() && missing.empty() && !interrupted;
+    // Exit status 0 is not enough: the summary must parse and the metrics be whole.
+    const std::string damaged = exit.ok() && missing.empty() && !interrupted ? damagedOutputs(partial) : std::string();
+    const bool complete = exit.ok() && missing.empty() && !interrupted && damaged.empty();
     if (stopping && !complete) {
       // Stopped by our own forwarded signal: not done, --resume redoes it.
       ++result.interrupted;
@@ -162,7 +199,8 @@ ExecResult executeRuns(const Plan& plan, const fs::path& out_dir,
     if (!complete) {
       std::string why = exit.describe();
       if (exit.ok() && interrupted) why = "exit status 0 but summary.json says the run did not end";
-      else if (exit.ok()) why = "exit status 0 but missing " + missing;
+      else if (exit.ok() && !missing.empty()) why = "exit status 0 but missing " + missing;
+      else if (exit.ok()) why = "exit status 0 but " + damaged;
       const std::string tail = logTail(partial / "log.txt");
       record.error = tail.empty() ? why : why + "\n" + tail;
       ++result.failed;
@@ -190,7 +228,8 @@ ExecResult executeRuns(const Plan& plan, const fs::path& out_dir,
       fs::remove_all(partial, ec);
       fs::create_directories(partial, ec);
       if (ec) throw std::runtime_error(partial.string() + ": cannot create the run directory: " + ec.message());
-      pool.start(*index, options.command(plan, run, partial), partial / "log.txt");
+      pool.start(*index, options.command(plan, run, partial), partial / "log.txt",
+                 options.time_limit_s ? options.time_limit_s(run) : 0.0);
     }
     const bool keep_going = options.on_idle ? options.on_idle() : false;
     if (pool.empty() && (exhausted || stopping) && !keep_going) break;

@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
 #include <map>
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -190,11 +192,36 @@ Prepared prepare(const Options& options, std::ostream& err, std::unique_ptr<DirL
   return p;
 }
 
-ExecOptions execOptions(const Options& options, std::size_t jobs) {
+// Per-run wall-clock limits: --run-timeout, or derived from each point's run.time_limit
+// (the point's scenario loaded once, on its first run).
+std::function<double(const Run&)> runTimeLimits(const Plan& plan, const Options& options) {
+  if (options.run_timeout_s >= 0.0) {
+    const double limit = options.run_timeout_s;
+    return [limit](const Run&) { return limit; };
+  }
+  auto cache = std::make_shared<std::map<std::size_t, double>>();
+  return [&plan, cache](const Run& run) {
+    if (const auto it = cache->find(run.point); it != cache->end()) return it->second;
+    double limit = 0.0;
+    try {
+      Run probe;
+      probe.point = run.point;
+      limit = defaultRunTimeout(sim::loadScenario(plan.spec.scenario, plan.overrides(probe)).run.time_limit);
+    } catch (const std::exception&) {
+      limit = defaultRunTimeout(0.0);  // the run itself reports what is wrong
+    }
+    (*cache)[run.point] = limit;
+    return limit;
+  };
+}
+
+ExecOptions execOptions(const Plan& plan, const Options& options, std::size_t jobs) {
   ExecOptions exec;
   exec.jobs = jobs;
   exec.command = options.command;
   exec.required_outputs = options.required_outputs;
+  exec.time_limit_s = runTimeLimits(plan, options);
+  exec.kill_grace_ms = options.kill_grace_ms;
   return exec;
 }
 
@@ -285,7 +312,7 @@ Result runMpi(const Options& options, std::ostream& out, std::ostream& err) {
   const std::size_t jobs = options.jobs == 0 ? 1 : options.jobs;
   base::StopSignals signals;
   Progress progress(err, mpi.rank() == 0 ? prepared.todo.size() : 0, options.quiet || mpi.rank() != 0);
-  ExecOptions exec = execOptions(options, jobs);
+  ExecOptions exec = execOptions(prepared.plan, options, jobs);
   exec.on_finished = [&](const RunRecord& record) { progress.finished(record); };
   if (mpi.rank() == 0 && !options.quiet) {
     err << "sweep: " << prepared.todo.size() << " runs to do on " << mpi.size() << " MPI ranks x " << jobs
@@ -302,6 +329,12 @@ Result runMpi(const Options& options, std::ostream& out, std::ostream& err) {
 }
 
 }  // namespace
+
+double defaultRunTimeout(double time_limit_s) {
+  constexpr double kWeek = 7 * 24 * 3600.0;  // the cap: an absurd time limit still gets one
+  const double derived = 600.0 + 20.0 * std::max(time_limit_s, 0.0);
+  return std::isfinite(derived) ? std::min(derived, kWeek) : kWeek;
+}
 
 void parseShard(const std::string& text, Options& options) {
   const auto bad = [&](const std::string& why) {
@@ -362,7 +395,7 @@ Result runSweep(const Options& options, std::ostream& out, std::ostream& err) {
     }
     base::StopSignals signals;
     Progress progress(err, prepared.todo.size(), options.quiet);
-    ExecOptions exec = execOptions(options, jobs);
+    ExecOptions exec = execOptions(prepared.plan, options, jobs);
     exec.on_finished = [&](const RunRecord& record) { progress.finished(record); };
     std::deque<std::size_t> queue(prepared.todo.begin(), prepared.todo.end());
     auto next = [&]() -> std::optional<std::size_t> {

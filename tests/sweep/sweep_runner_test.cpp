@@ -42,9 +42,9 @@ std::string fakeScript(const fs::path& starts, double sleep_s) {
     << "k=0; [ \"$m\" = exact ] && k=1\n"
     << "printf 'tick,flock_accuracy,member_accuracy\\n0,%d,50\\n1,%d,100\\n' $n $((n + seed + k)) > \"$dir/metrics.csv\"\n"
     << "if [ $(( (seed + n + k) % 3 )) -eq 0 ]; then\n"
-    << "  printf '{\"outcome\": \"time_limit\", \"time_to_goal_s\": null, \"sim_time_s\": 1}' > \"$dir/summary.json\"\n"
+    << "  printf '{\"outcome\": \"time_limit\", \"time_to_goal_s\": null, \"sim_time_s\": 1, \"metrics_rows\": 2}' > \"$dir/summary.json\"\n"
     << "else\n"
-    << "  printf '{\"outcome\": \"success\", \"time_to_goal_s\": %d.5, \"sim_time_s\": 1}' $((seed * n)) > "
+    << "  printf '{\"outcome\": \"success\", \"time_to_goal_s\": %d.5, \"sim_time_s\": 1, \"metrics_rows\": 2}' $((seed * n)) > "
        "\"$dir/summary.json\"\n"
     << "fi\n";
   return s.str();
@@ -423,6 +423,101 @@ TEST(SweepRunner, RetryFailedRedoesOnlyFailedRuns) {
   o.retry_failed = true;
   ASSERT_EQ(runSweep(o), 0);
   EXPECT_EQ(startsOf(f.starts).size(), starts + 4) << "the 4 runs of sheep.count 13 are redone";
+}
+
+// Issue 15, finding 7: a damaged run folder (summary.json truncated to 40 bytes, or
+// metrics.csv deleted or shortened) no longer counts as ok: --collect shows it failed and
+// --retry-failed redoes it.
+TEST(SweepRunner, DamagedRunFoldersCountAsFailedAndRetryFailedRedoesThem) {
+  const Fixture f = makeFixture("  sheep.count: [5]\n", 4);
+  const fs::path out = f.dir / "out";
+  ASSERT_EQ(runSweep(options(f, "out", 2)), 0);
+  const std::vector<std::string> dirs = sweep_test::runDirectories(out);
+  ASSERT_EQ(dirs.size(), 4u);
+  fs::resize_file(out / "runs" / dirs[0] / "summary.json", 40);
+  fs::remove(out / "runs" / dirs[1] / "metrics.csv");
+  const std::string metrics = slurp(out / "runs" / dirs[2] / "metrics.csv");
+  writeText(out / "runs" / dirs[2] / "metrics.csv", metrics.substr(0, metrics.rfind('\n', metrics.size() - 2) + 1));
+  sweep::Options collect = options(f, "out", 1);
+  collect.collect = true;
+  ASSERT_EQ(runSweep(collect), 0);
+  Csv csv = readCsv(out / "sweep.csv");
+  ASSERT_EQ(csv.rows.size(), 4u);
+  std::size_t failed = 0;
+  for (std::size_t r = 0; r < 4; ++r) {
+    if (csv.at(r, "status") == "failed") {
+      ++failed;
+      EXPECT_NE(csv.at(r, "error").find("damaged"), std::string::npos) << csv.at(r, "error");
+    }
+  }
+  EXPECT_EQ(failed, 3u);
+  const std::size_t starts = startsOf(f.starts).size();
+  sweep::Options retry = options(f, "out", 2);
+  retry.resume = true;
+  retry.retry_failed = true;
+  ASSERT_EQ(runSweep(retry), 0);
+  EXPECT_EQ(startsOf(f.starts).size(), starts + 3);
+  csv = readCsv(out / "sweep.csv");
+  for (std::size_t r = 0; r < 4; ++r) EXPECT_EQ(csv.at(r, "status"), "ok");
+}
+
+// Issue 15, finding 1: a run that never ends (here one that ignores SIGTERM too) is stopped at
+// its time limit, SIGKILLed after the grace, recorded failed, and the sweep finishes.
+TEST(SweepRunner, RunPastItsTimeLimitIsKilledAndTheSweepFinishes) {
+  const Fixture f = makeFixture("  sheep.count: [5]\n", 2);
+  sweep::Options o = options(f, "out", 2);
+  o.run_timeout_s = 0.5;
+  o.kill_grace_ms = 300;
+  o.command = [](const sweep::Plan&, const sweep::Run&, const fs::path&) {
+    return std::vector<std::string>{"/bin/sh", "-c", "trap '' TERM INT; sleep 60"};
+  };
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(runSweep(o), 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+  const Csv csv = readCsv(f.dir / "out" / "sweep.csv");
+  ASSERT_EQ(csv.rows.size(), 2u);
+  for (std::size_t r = 0; r < 2; ++r) {
+    EXPECT_EQ(csv.at(r, "status"), "failed");
+    EXPECT_NE(csv.at(r, "error").find("time limit"), std::string::npos) << csv.at(r, "error");
+  }
+}
+
+// A SIGTERM to the sweep reaches runs that ignore it: they are SIGKILLed after the grace and
+// the sweep exits 128 + SIGTERM instead of waiting for ever.
+TEST(SweepRunner, StopEscalatesToSigkillForRunsThatIgnoreIt) {
+  const Fixture f = makeFixture("  sheep.count: [5]\n", 2);
+  sweep::Options o = options(f, "out", 2);
+  o.kill_grace_ms = 300;
+  o.run_timeout_s = 0.0;
+  const fs::path started = f.dir / "started";
+  o.command = [started](const sweep::Plan&, const sweep::Run&, const fs::path&) {
+    return std::vector<std::string>{"/bin/sh", "-c", "trap '' TERM INT; echo x >> '" + started.string() + "'; sleep 60"};
+  };
+  const pid_t pid = runSweepInChild(o);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (slurp(started).size() < 4 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = 0;
+  pid_t got = 0;
+  while ((got = ::waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (got == 0) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    FAIL() << "the sweep did not stop";
+  }
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+}
+
+TEST(SweepRunner, DefaultRunTimeoutGrowsWithTheTimeLimitAndIsAlwaysSet) {
+  EXPECT_EQ(sweep::defaultRunTimeout(0.0), 600.0);
+  EXPECT_EQ(sweep::defaultRunTimeout(100.0), 2600.0);
+  EXPECT_GT(sweep::defaultRunTimeout(1e308), 0.0);
+  EXPECT_LE(sweep::defaultRunTimeout(1e308), 7 * 24 * 3600.0);
 }
 
 TEST(SweepHeatmap, WrittenWithGnuplotAndSkippedWithoutIt) {

@@ -18,11 +18,14 @@ struct ChildExit {
   int exit_code = -1;   ///< exit status when it exited, else -1
   int signal = 0;       ///< the signal that killed it, else 0
   double wall_s = 0.0;  ///< s of wall-clock time from start to exit (when the caller measured it)
+  /// s, the time limit the caller stopped it for running past (0: it was not timed out).
+  double timed_out_after_s = 0.0;
   /// True when it exited with status 0.
   bool ok() const { return signal == 0 && exit_code == 0; }
   /// The status as a shell reports it: the exit status, or 128 + the signal.
   int shellStatus() const { return signal != 0 ? 128 + signal : exit_code; }
-  /// "exit status 3", "killed by signal 11 (Segmentation fault)".
+  /// "exit status 3", "killed by signal 11 (Segmentation fault)", "ran past its time limit
+  /// of 60 s and was stopped (killed by signal 15 (Terminated))".
   std::string describe() const;
 };
 

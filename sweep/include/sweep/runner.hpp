@@ -42,8 +42,17 @@ struct RunRecord {
   std::string error;       ///< why it failed (log tail or validation errors); "" when ok
 };
 
-/// Reads run.json; std::nullopt when missing or unreadable.
+/// Reads run.json; std::nullopt when missing or unreadable. A record that says "ok" is
+/// checked against the run's outputs (damagedOutputs): when they no longer hold up (a
+/// truncated summary.json, a deleted or shortened metrics.csv) it reads as "failed" with the
+/// reason in `error`, so the tables do not count it and --retry-failed redoes it.
 std::optional<RunRecord> readRunRecord(const std::filesystem::path& run_dir);
+
+/// Why the outputs of a run in `dir` cannot be trusted, or "" when they can: summary.json
+/// must parse as a JSON object whose outcome is "success" or "time_limit" and which has an
+/// integer metrics_rows, and metrics.csv must hold a header and exactly metrics_rows whole
+/// rows (every line ending in a newline).
+std::string damagedOutputs(const std::filesystem::path& dir);
 /// run.json text of a record.
 std::string runRecordJson(const RunRecord& record);
 /// Parses run.json text; std::nullopt when it is not a run record.
@@ -83,6 +92,13 @@ struct ExecOptions {
   int poll_ms = 200;
   /// Recorded as RunRecord::host; empty: the host name.
   std::string worker;
+  /// s of wall-clock time a run may take (<= 0: no limit); empty: none. A run past it gets
+  /// SIGTERM, then SIGKILL after kill_grace_ms, and is recorded failed ("ran past its time
+  /// limit").
+  std::function<double(const Run&)> time_limit_s;
+  /// ms a run may take to stop after SIGTERM (its time limit's or a forwarded Ctrl-C's)
+  /// before it gets SIGKILL.
+  int kill_grace_ms = 10000;
 };
 
 /// Outcome of executing a batch of runs.

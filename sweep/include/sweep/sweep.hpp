@@ -37,7 +37,19 @@ struct Options {
   std::vector<std::string> required_outputs{"summary.json", "metrics.csv"};
   /// Exit status of every rank when one rank fails on its own under --mpi (MPI_Abort).
   int mpi_abort_status = 1;
+  /// --run-timeout: s of wall-clock time one run may take before it is stopped (SIGTERM, then
+  /// SIGKILL after kill_grace_ms) and recorded failed; 0: no limit; negative: derived per
+  /// point, defaultRunTimeout(run.time_limit).
+  double run_timeout_s = -1.0;
+  /// ms a run may take to stop after SIGTERM before it gets SIGKILL (tests shorten it).
+  int kill_grace_ms = 10000;
 };
+
+/// The default per-run time limit, s of wall-clock time, for a point whose scenario has
+/// run.time_limit `time_limit_s` (simulated s): 600 + 20 x time_limit_s, at most a week.
+/// Generous on purpose: it has to catch a run that will never end, not a slow one (a run is
+/// cut off only when it needs over 20 s of wall time per simulated second, after 10 minutes).
+double defaultRunTimeout(double time_limit_s);
 
 /// How a sweep ended; the caller turns it into an exit status.
 struct Result {
