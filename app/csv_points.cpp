@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "base/files.hpp"
+
 namespace herdsim::app {
 namespace {
 
@@ -32,15 +34,8 @@ std::vector<std::string_view> splitFields(std::string_view line) {
 }
 
 std::string readWholeFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw std::runtime_error(path.string() + ": is a directory, not a CSV file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path.string() + ": read error");
-  return contents.str();
+  // Directories, FIFOs, devices and oversized files are refused before reading.
+  return base::readRegularFile(path);
 }
 
 }  // namespace

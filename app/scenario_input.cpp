@@ -1,8 +1,10 @@
 #include "scenario_input.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
+#include "base/files.hpp"
 #include "sim/scenario_loader.hpp"
 
 namespace herdsim::app {
@@ -10,6 +12,16 @@ namespace herdsim::app {
 std::optional<LoadedScenario> loadScenarioOrReport(const std::string& file,
                                                    const std::vector<std::string>& overrides) {
   sim::ScenarioLocator locator;
+  try {
+    // A FIFO would block the loader for ever, /dev/zero fill memory, a directory read as an
+    // empty scenario (all defaults): refuse anything but a regular file of sane size. (A
+    // missing file is the loader's to report.)
+    std::error_code ec;
+    if (std::filesystem::exists(file, ec)) base::checkRegularFile(file);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return std::nullopt;
+  }
   try {
     LoadedScenario loaded;
     loaded.scenario = sim::loadScenario(file, overrides, &locator);

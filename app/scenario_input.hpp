@@ -19,7 +19,8 @@ struct LoadedScenario {
 };
 
 /// Loads `file` with `overrides` (`key.path=value`) and builds its World. On any error prints
-/// each one as `file:line:col: key: message` and returns std::nullopt.
+/// each one as `file:line:col: key: message` and returns std::nullopt. `file` must be a
+/// regular file of at most base::kMaxInputBytes (base::checkRegularFile), checked first.
 std::optional<LoadedScenario> loadScenarioOrReport(const std::string& file,
                                                    const std::vector<std::string>& overrides);
 

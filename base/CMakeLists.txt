@@ -1,9 +1,10 @@
 # base: the bottom layer, standard library and POSIX only. One home each for the seeded RNG,
-# hashing, edit distance, located issues, numbers as text, JSON writing, signal handling and
+# hashing, edit distance, careful input files, located issues, numbers as text, JSON writing, signal handling and
 # child processes; every other library builds on it.
 herdsim_add_library(base
   SOURCES
     src/edit_distance.cpp
+    src/files.cpp
     src/hash.cpp
     src/issue.cpp
     src/json_writer.cpp

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "base/edit_distance.hpp"
+#include "base/files.hpp"
 #include "base/hash.hpp"
 #include "base/number_text.hpp"
 
@@ -505,13 +506,11 @@ Spec parseSpec(std::string_view yaml, std::string_view file_label, const std::fi
 }
 
 Spec loadSpec(const std::filesystem::path& file, std::span<const Key> schema) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read sweep file");
-  std::stringstream text;
-  text << in.rdbuf();
+  // A FIFO, a device or a huge file is refused before reading (base::readRegularFile).
+  const std::string text = base::readRegularFile(file);
   std::error_code ec;
   const std::filesystem::path dir = std::filesystem::absolute(file, ec).parent_path();
-  Spec spec = parseSpec(text.str(), file.string(), dir, schema);
+  Spec spec = parseSpec(text, file.string(), dir, schema);
   spec.file = std::filesystem::absolute(file, ec).lexically_normal();
   return spec;
 }
