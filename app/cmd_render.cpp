@@ -9,12 +9,20 @@
 // when the trajectory was thinned (output.trajectory_every > 1) the tracker sees fewer
 // labellings than the run did, so ids (colours) can differ from the run's own frames.
 // Shepherd modes and steering points are not recorded and are not drawn.
+//
+// Nothing is touched before the whole trajectory has been read and found intact (a truncated
+// or corrupt file: exit 1, frames as they were). Frames are rendered into RUN_DIR/.render-PID/
+// and swapped in at the end: frames/ and overview.png change only when the rendering is done.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "base/files.hpp"
 #include "behaviors/flock_tracker.hpp"
 #include "commands.hpp"
 #include "flockid/point_labeller.hpp"
@@ -92,6 +100,36 @@ class SnapshotReplay {
   std::vector<flockid::Vec2> positions_;
 };
 
+// Moves the frames rendered into `staging` into `out_dir`: the old frames/ aside, the new one
+// in (one rename each), then the old one's files that are not frames moved over and the rest
+// deleted; overview.png replaced by a rename.
+void swapInFrames(const fs::path& staging, const fs::path& out_dir) {
+  const fs::path frames = out_dir / "frames";
+  const fs::path old = out_dir / (".frames-old-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(old, ec);
+  const bool had_frames = fs::is_directory(frames, ec);
+  if (had_frames) {
+    fs::rename(frames, old, ec);
+    if (ec) throw std::runtime_error(frames.string() + ": cannot move aside: " + ec.message());
+  }
+  fs::rename(staging / "frames", frames, ec);
+  if (ec) throw std::runtime_error(frames.string() + ": cannot move the new frames into place: " + ec.message());
+  if (had_frames) {
+    for (const auto& entry : fs::directory_iterator(old, ec)) {
+      const std::string name = entry.path().filename().string();
+      const bool frame = name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png";
+      std::error_code ignored;
+      if (!frame && !fs::exists(frames / name, ignored)) fs::rename(entry.path(), frames / name, ignored);
+    }
+    fs::remove_all(old, ec);
+  }
+  if (fs::exists(staging / "overview.png", ec)) {
+    fs::rename(staging / "overview.png", out_dir / "overview.png", ec);
+    if (ec) throw std::runtime_error((out_dir / "overview.png").string() + ": cannot replace: " + ec.message());
+  }
+}
+
 // Renders every `every`-th record of RUN_DIR's trajectory; returns the process exit code.
 int renderRun(const fs::path& run_dir, const fs::path& out_dir, const FrameArgs& args, bool quiet) {
   const fs::path scenario_file = run_dir / "scenario.yaml";
@@ -102,6 +140,7 @@ int renderRun(const fs::path& run_dir, const fs::path& out_dir, const FrameArgs&
     return 1;
   }
   sim::Scenario scenario;
+  base::checkRegularFile(scenario_file);
   try {
     scenario = sim::loadScenario(scenario_file);
   } catch (const sim::ScenarioError& e) {
@@ -111,6 +150,26 @@ int renderRun(const fs::path& run_dir, const fs::path& out_dir, const FrameArgs&
   if (!fs::exists(trajectory_file)) {
     std::fprintf(stderr, "herdsim render: %s: no such file (the run had output.trajectory off)\n",
                  trajectory_file.c_str());
+    return 1;
+  }
+  base::checkRegularFile(trajectory_file, std::numeric_limits<std::uint64_t>::max());
+  // Validate the whole trajectory before touching anything: a truncated or corrupt file is
+  // an error, and the frames of an earlier rendering stay as they were.
+  std::int64_t records = 0;
+  {
+    sim::TrajectoryReader check(trajectory_file);
+    sim::TrajectoryRecord record;
+    while (check.next(record)) {
+    }
+    if (check.truncated()) {
+      std::fprintf(stderr, "herdsim render: %s: corrupt or truncated (%s); nothing rendered, %s untouched\n",
+                   trajectory_file.c_str(), check.problem().c_str(), (out_dir / "frames").c_str());
+      return 1;
+    }
+    records = check.records();
+  }
+  if (records == 0) {
+    std::fprintf(stderr, "herdsim render: %s: holds no records; nothing rendered\n", trajectory_file.c_str());
     return 1;
   }
   sim::TrajectoryReader reader(trajectory_file);
@@ -126,15 +185,23 @@ int renderRun(const fs::path& run_dir, const fs::path& out_dir, const FrameArgs&
   const int every = args.every > 0 ? args.every : 1;
   const double fps = header.control_hz / (static_cast<double>(header.record_every) * every);
 
-  // Stale frames of an earlier rendering would mix with these.
+  // Render into a temporary folder beside the frames and swap it in at the end, so that an
+  // error or a kill half way leaves the earlier frames whole (and no stale frame mixes in).
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(out_dir / "frames", ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") fs::remove(entry.path());
-  }
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir.string() + ": cannot create: " + ec.message());
+  const fs::path staging = out_dir / (".render-" + std::to_string(::getpid()));
+  fs::remove_all(staging, ec);
+  struct RemoveOnExit {
+    fs::path path;
+    ~RemoveOnExit() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  } cleanup{staging};
   FrameArgs frame_args = args;
   frame_args.frames = true;
-  render::FrameExporter exporter(frameExportOptions(scenario, frame_args, out_dir, fps));
+  render::FrameExporter exporter(frameExportOptions(scenario, frame_args, staging, fps));
   if (!quiet) {
     const auto& o = exporter.renderOptions();
     std::fprintf(stderr, "herdsim: rendering %s at %dx%d with %s\n", trajectory_file.c_str(), o.width, o.height,
@@ -151,12 +218,15 @@ int renderRun(const fs::path& run_dir, const fs::path& out_dir, const FrameArgs&
     exporter.add(std::move(snapshot));
   }
   exporter.close();
-  if (reader.truncated())
-    std::fprintf(stderr, "herdsim render: warning: %s: stopped at record %lld: %s\n", trajectory_file.c_str(),
-                 static_cast<long long>(reader.records()), reader.problem().c_str());
+  if (reader.truncated() || reader.records() != records) {
+    std::fprintf(stderr, "herdsim render: %s: changed while rendering (%s); %s untouched\n", trajectory_file.c_str(),
+                 reader.problem().c_str(), (out_dir / "frames").c_str());
+    return 1;
+  }
+  swapInFrames(staging, out_dir);
   if (!quiet)
     std::fprintf(stderr, "herdsim: %lld frames in %s, contact sheet %s\n", static_cast<long long>(exporter.frames()),
-                 (out_dir / "frames").c_str(), exporter.overviewPath().c_str());
+                 (out_dir / "frames").c_str(), (out_dir / "overview.png").c_str());
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "sim/trajectory.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <bit>
@@ -217,6 +218,12 @@ TrajectoryReader::TrajectoryReader(const std::filesystem::path& path) : path_(pa
   if (header_.sheep < 0 || header_.shepherds < 0) fail("corrupt header (negative robot count)");
   const std::size_t robots = static_cast<std::size_t>(header_.sheep) + static_cast<std::size_t>(header_.shepherds);
   if (header_size < kFixedHeaderBytes + 8 * robots) fail("corrupt header (size)");
+  // Sizes are checked against the file before anything is allocated: one flipped bit in a
+  // size field must not ask for gigabytes.
+  struct stat info {};
+  if (::fstat(::fileno(file_), &info) != 0) fail(std::string("cannot stat: ") + std::strerror(errno));
+  file_bytes_ = static_cast<std::uint64_t>(info.st_size);
+  if (header_size > file_bytes_) fail("corrupt header (its size field says more bytes than the file holds)");
   std::string rest(header_size - kFixedHeaderBytes, '\0');
   if (std::fread(rest.data(), 1, rest.size(), file_) != rest.size()) fail("truncated header");
   Cursor r(rest.data(), rest.size());
@@ -243,6 +250,9 @@ bool TrajectoryReader::next(TrajectoryRecord& record) {
   if (h.get<std::uint32_t>() != kRecordMagic) return stop("bad record magic");
   const auto size = h.get<std::uint32_t>();
   if (size < 8 || size > kMaxRecordBytes) return stop("bad record size");
+  if (const long at = std::ftell(file_); at >= 0 && static_cast<std::uint64_t>(at) + size > file_bytes_) {
+    return stop("truncated record");
+  }
   payload_.resize(size);
   if (std::fread(payload_.data(), 1, size, file_) != size) return stop("truncated record");
   std::uint64_t checksum = 0;

@@ -126,6 +126,7 @@ class TrajectoryReader {
   bool truncated_ = false;
   std::string problem_;
   std::int64_t records_ = 0;
+  std::uint64_t file_bytes_ = 0;  // size of the file when opened: bounds every size field
   std::string payload_;
 };
 
