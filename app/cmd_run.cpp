@@ -4,14 +4,25 @@
 // summary.json says "interrupted" (exit status 128 + signal). A second signal while the
 // outputs are being finished is acknowledged and otherwise ignored; a third exits at once
 // (the outputs still hold only whole rows and records, and summary.json is never truncated).
+// A run whose robots' poses become non-finite stops with outcome "diverged" and exit status 4.
+//
+// A folder that already holds a run's outputs is refused unless --overwrite; then the run
+// goes to a hidden staging folder beside it (.<name>.new-PID) and replaces the earlier
+// outputs only once it has finished (success or time_limit): an interrupted or diverged
+// rerun leaves them as they were and says where its own outputs are.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "base/files.hpp"
 #include "base/signals.hpp"
 #include "commands.hpp"
 #include "frame_output.hpp"
@@ -21,6 +32,55 @@
 #include "sim/world.hpp"
 
 namespace herdsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What a run writes into its folder: a folder holding any of these holds a run's outputs.
+constexpr const char* kRunOutputs[] = {"summary.json", "metrics.csv", "trajectory.bin", "scenario.yaml",
+                                       "frames", "overview.png"};
+
+bool holdsRunOutputs(const fs::path& dir) {
+  std::error_code ec;
+  for (const char* name : kRunOutputs) {
+    if (fs::exists(fs::symlink_status(dir / name, ec))) return true;
+  }
+  return false;
+}
+
+// `dir` as an absolute path without a trailing separator, so that it has a file name.
+fs::path normalDir(const fs::path& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
+// Puts the finished run in `staging` in place of the earlier one in `dir`: dir aside, staging
+// in (a rename each), then whatever of the old folder was not a run output (the user's own
+// files) moved across and the rest deleted.
+void replaceRunDir(const fs::path& staging, const fs::path& dir) {
+  const fs::path old = dir.parent_path() / ("." + dir.filename().string() + ".old-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(old, ec);
+  fs::rename(dir, old, ec);
+  if (ec) throw std::runtime_error(dir.string() + ": cannot move the earlier run aside: " + ec.message());
+  fs::rename(staging, dir, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::rename(old, dir, ignored);
+    throw std::runtime_error(dir.string() + ": cannot move the new run into place: " + ec.message());
+  }
+  for (const auto& entry : fs::directory_iterator(old, ec)) {
+    const std::string name = entry.path().filename().string();
+    bool output = false;
+    for (const char* o : kRunOutputs) output = output || name == o;
+    std::error_code ignored;
+    if (!output && !fs::exists(fs::symlink_status(dir / name, ignored))) fs::rename(entry.path(), dir / name, ignored);
+  }
+  fs::remove_all(old, ec);
+}
+
+}  // namespace
 
 void registerRun(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "Run a scenario headless and write metrics, summary and trajectory");
@@ -30,6 +90,7 @@ void registerRun(CLI::App& app, int& exit_code) {
     std::string seed;
     std::vector<std::string> sets;
     bool quiet = false;
+    bool overwrite = false;
     int threads = 0;
     FrameArgs frames;
   };
@@ -39,6 +100,9 @@ void registerRun(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", args->seed, "Seed of every random draw (same as --set run.seed=S)");
   cmd->add_option("--set", args->sets, "Override a key: --set sheep.count=200 (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--quiet,-q", args->quiet, "No progress output");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace the outputs of an earlier run in the output folder (they are replaced only once "
+                "this run has finished; without it such a folder is refused)");
   cmd->add_option("--threads", args->threads,
                   "Threads that share the sense phase (default: one per core, less one with frames); results do not depend on it")
       ->check(CLI::Range(1, 256));
@@ -55,14 +119,48 @@ void registerRun(CLI::App& app, int& exit_code) {
     const sim::Scenario& scenario = loaded->scenario;
     sim::World& world = *loaded->world;
 
+    const bool frames_on = args->frames.frames || scenario.output.frames || !args->frames.video.empty();
+    if (!args->frames.size.empty() && !frames_on) {
+      std::fprintf(stderr, "herdsim: --size has no effect without --frames or --video (or output.frames: true)\n");
+      exit_code = kExitUserError;
+      return;
+    }
+
+    // The scenario's name comes from a file: one safe path component, never "../x" or "/abs".
+    const fs::path out_dir = !args->out.empty() ? fs::path(args->out)
+                                                : fs::path("runs") / base::safeFileName(scenario.name + "-" +
+                                                                                        std::to_string(scenario.run.seed));
+    // An earlier run's outputs are never mixed with this run's nor lost to an unfinished
+    // one: refused without --overwrite; with it this run goes to a staging folder beside them
+    // and replaces them only when it has finished.
+    std::error_code ec;
+    std::optional<fs::path> staging;
+    if (fs::exists(out_dir, ec) && !fs::is_directory(out_dir, ec)) {
+      std::fprintf(stderr, "herdsim: --out %s: exists and is not a folder\n", out_dir.string().c_str());
+      exit_code = kExitUserError;
+      return;
+    }
+    if (holdsRunOutputs(out_dir)) {
+      if (!args->overwrite) {
+        std::fprintf(stderr,
+                     "herdsim: %s holds the outputs of an earlier run; give --overwrite to replace them (once this "
+                     "run has finished) or choose another --out\n",
+                     out_dir.string().c_str());
+        exit_code = kExitUserError;
+        return;
+      }
+      const fs::path dir = normalDir(out_dir);
+      staging = dir.parent_path() / ("." + dir.filename().string() + ".new-" + std::to_string(::getpid()));
+      fs::remove_all(*staging, ec);
+    }
+
     sim::RunOptions options;
-    options.out_dir = !args->out.empty()
-                          ? std::filesystem::path(args->out)
-                          : std::filesystem::path("runs") / (scenario.name + "-" + std::to_string(scenario.run.seed));
+    options.out_dir = staging ? *staging : out_dir;
     options.version = HERDSIM_VERSION;
     options.progress = sim::progressModeFor(args->quiet, stderr);
 
-    base::StopSignals signals(kStopRepeatMessage);
+    // With --quiet a second signal says nothing (an empty message); a third still aborts.
+    base::StopSignals signals(args->quiet ? "" : kStopRepeatMessage);
     options.stop = &signals.flag();
     sim::Runner runner(world, options);
     auto frames = makeFrameObserver(scenario, args->frames, args->quiet);
@@ -72,10 +170,25 @@ void registerRun(CLI::App& app, int& exit_code) {
     world.setSenseThreads(args->threads > 0 ? args->threads : std::max(1, frames ? cores - 1 : cores));
     if (frames) runner.addObserver(std::move(frames));
     const sim::RunResult result = runner.run();
+    const bool finished = result.outcome == sim::RunOutcome::Success || result.outcome == sim::RunOutcome::TimeLimit;
+    if (staging && finished) {
+      replaceRunDir(*staging, normalDir(out_dir));
+      options.out_dir = out_dir;
+    } else if (staging) {
+      std::fprintf(stderr, "herdsim: the run did not finish: %s is unchanged; this run's outputs are in %s\n",
+                   out_dir.string().c_str(), staging->string().c_str());
+    }
     if (!args->quiet) {
       std::fprintf(stderr, "herdsim: %s after %.2f s simulated (%lld ticks, %.2f s wall); outputs in %s\n",
                    std::string(sim::outcomeName(result.outcome)).c_str(), result.sim_time,
                    static_cast<long long>(result.ticks), result.wall_seconds, options.out_dir.string().c_str());
+    }
+    if (result.outcome == sim::RunOutcome::Diverged) {
+      // Printed even with --quiet: this is the run's error, not progress.
+      std::fprintf(stderr, "herdsim: error: the simulation diverged: %s (a scenario value too large for the physics?); "
+                   "outputs up to that tick in %s\n", result.error.c_str(), options.out_dir.string().c_str());
+      exit_code = kExitDiverged;
+      return;
     }
     exit_code = result.outcome == sim::RunOutcome::Interrupted ? 128 + result.signal : 0;
   });

@@ -9,6 +9,14 @@ namespace herdsim::app {
 inline constexpr const char* kStopRepeatMessage =
     "\nherdsim: stopping at the end of this tick; signal again to abort\n";
 
+/// Exit statuses of every command (README "Exit status"): 0 done; 1 a user error (bad
+/// flag, bad input file, an output that cannot be written); 3 a check found differences or
+/// unfinished work (compare, sweep --collect); 4 a run stopped because the simulation
+/// diverged (a robot's pose became non-finite); 128 + signal when stopped by a signal.
+inline constexpr int kExitUserError = 1;
+/// See kExitUserError.
+inline constexpr int kExitDiverged = 4;
+
 /// Adds every subcommand to `app`; their callbacks store their result in `exit_code`.
 void registerCommands(CLI::App& app, int& exit_code);
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include "render/links.hpp"
 #include "sim/world.hpp"
@@ -82,10 +84,20 @@ void addFrameOptions(CLI::App& cmd, FrameArgs& args, bool with_frames_flag) {
 }
 
 std::pair<int, int> parseFrameSize(const std::string& text) {
+  // Digits only, at most 5 of them per side: sscanf's %d wrapped 4294967312 round to 16.
+  const auto side = [](std::string_view digits, int& value) {
+    if (digits.empty() || digits.size() > 5) return false;
+    value = 0;
+    for (const char c : digits) {
+      if (c < '0' || c > '9') return false;
+      value = value * 10 + (c - '0');
+    }
+    return value >= 16 && value <= 8192;
+  };
+  const std::size_t x = text.find_first_of("xX");
   int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 16 ||
-      h < 16 || w > 8192 || h > 8192)
+  if (x == std::string::npos || !side(std::string_view(text).substr(0, x), w) ||
+      !side(std::string_view(text).substr(x + 1), h))
     throw std::runtime_error("--size: expected WxH with 16 <= W, H <= 8192 (e.g. 1920x1080), got '" + text + "'");
   return {w, h};
 }

@@ -7,3 +7,5 @@ herdsim_add_test(test_run_cli SOURCES run_cli_test.cpp DEPS sim nlohmann_json::n
 add_dependencies(test_run_cli herdsim)
 herdsim_add_test(test_validate_cli SOURCES validate_cli_test.cpp DEPS sim)
 add_dependencies(test_validate_cli herdsim)
+herdsim_add_test(test_hostile_cli SOURCES hostile_cli_test.cpp DEPS base nlohmann_json::nlohmann_json)
+add_dependencies(test_hostile_cli herdsim)

@@ -1,0 +1,352 @@
+// Issue 15 on the real binary: values that pass validation but break the physics end the run
+// by themselves with a clear error; signals stop it; sweeps finish with such a point; render,
+// reruns and outputs never destroy what is there; inputs that are not regular files are
+// refused; bad command lines and unwritable stdout exit 1. Every child runs under a wall
+// clock limit, so a regression shows as a failure, never as a hung test.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include "base/hash.hpp"
+#include "cli_support.hpp"
+#include "../support/files.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using herdsim::test::CliResult;
+using herdsim::test::slurp;
+using herdsim_test::spit;
+
+const fs::path kSource = HERDSIM_SOURCE_DIR;
+const std::string kDefault = (kSource / "scenarios" / "default.yaml").string();
+
+fs::path dir() {
+  return herdsim::test::freshDir("herdsim-hostile", ::testing::UnitTest::GetInstance()->current_test_info()->name());
+}
+
+// Runs herdsim with `args` (stdout and stderr into `log_dir`), SIGKILLed after `limit_s`:
+// status -1 then. `stdout_file` replaces the stdout log when given; `cwd` the working folder.
+CliResult runLimited(const std::vector<std::string>& args, const fs::path& log_dir, double limit_s = 60.0,
+                     const fs::path& stdout_file = {}, const fs::path& cwd = {}) {
+  fs::create_directories(log_dir);
+  std::vector<std::string> argv = {herdsim::test::herdsimBin()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  base::SpawnOptions options;
+  options.stdout_file = stdout_file.empty() ? log_dir / "stdout" : stdout_file;
+  options.stderr_file = log_dir / "stderr";
+  options.working_dir = cwd;
+  const int pid = base::spawn(argv, options);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  CliResult r;
+  for (;;) {
+    if (const auto exit = base::tryWait(pid)) {
+      r.status = exit->shellStatus();
+      break;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      base::waitFor(pid);
+      r.status = -1;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (stdout_file.empty()) r.out = slurp(log_dir / "stdout");
+  r.err = slurp(log_dir / "stderr");
+  return r;
+}
+
+// Every file under `root` (relative path -> FNV-1a of its bytes).
+std::map<std::string, std::uint64_t> fileHashes(const fs::path& root) {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    if (entry.is_regular_file()) out[fs::relative(entry.path(), root).string()] = base::fnv1a64(slurp(entry.path()));
+  }
+  return out;
+}
+
+std::size_t countFrames(const fs::path& frames) {
+  std::size_t n = 0;
+  for (const auto& entry : fs::directory_iterator(frames)) n += entry.path().extension() == ".png" ? 1 : 0;
+  return n;
+}
+
+// Finding 1: poses went to inf/NaN and SpatialHash::build looped for ever. Each of these
+// now ends by itself: status 4 and "diverged" when the poses break, or a normal end.
+class DivergingValue : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DivergingValue, RunEndsByItselfWithACleanStatus) {
+  const fs::path d = dir();
+  const CliResult r = runLimited({"run", kDefault, "--quiet", "--out", (d / "out").string(), "--set", GetParam(),
+                                  "--set", "run.time_limit=20"},
+                                 d / "log");
+  ASSERT_NE(r.status, -1) << "still running after 60 s: " << GetParam();
+  EXPECT_TRUE(r.status == 0 || r.status == 4) << "status " << r.status << "\n" << r.err;
+  if (r.status == 4) {
+    EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
+    const auto summary = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
+    EXPECT_EQ(summary["outcome"], "diverged");
+    EXPECT_FALSE(summary["error"].get<std::string>().empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Issue15, DivergingValue,
+                         ::testing::Values("sheep.model.delta=1e308", "sheep.model.avoidance.weight=1e308",
+                                           "shepherds.params.avoidance.weight=1e308", "sheep.model.scale=1e300",
+                                           "shepherds.params.offset=1e20"));
+
+TEST(HostileCli, HugeSheepStepDivergesWithStatus4) {
+  const fs::path d = dir();
+  const CliResult r = runLimited({"run", kDefault, "--quiet", "--out", (d / "out").string(), "--set",
+                                  "sheep.model.delta=1e308"},
+                                 d / "log");
+  ASSERT_EQ(r.status, 4) << r.err;
+  EXPECT_NE(r.err.find("non-finite pose"), std::string::npos) << r.err;
+}
+
+// Finding 1: `run ... --set sheep.model.delta=1e308 & sleep; kill -TERM` stayed alive.
+TEST(HostileCli, SigtermStopsARunWithDivergingValues) {
+  const fs::path d = dir();
+  const int pid = herdsim::test::startHerdsim(
+      {"run", kDefault, "--quiet", "--out", (d / "out").string(), "--set", "sheep.model.delta=1e308"}, d / "log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  std::optional<base::ChildExit> exit;
+  while (!(exit = base::tryWait(pid)) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!exit) {
+    ::kill(pid, SIGKILL);
+    base::waitFor(pid);
+    FAIL() << "SIGTERM did not stop the run";
+  }
+  // Diverged before the signal arrived (4), stopped by it (143), or killed by it before the
+  // handlers were installed (signal 15): all end it.
+  EXPECT_TRUE(exit->shellStatus() == 4 || exit->shellStatus() == 128 + SIGTERM) << exit->describe();
+}
+
+// Finding 1: a sweep containing such a point never finished.
+TEST(HostileCli, SweepWithADivergingPointFinishes) {
+  const fs::path d = dir();
+  spit(d / "sweep.yaml", "scenario: " + kDefault +
+                             "\nparameters:\n  sheep.model.delta: [0.1, 1e308]\nseeds: 1\nset:\n  run.time_limit: 5\n");
+  const CliResult r = runLimited({"sweep", (d / "sweep.yaml").string(), "--quiet", "-j", "2", "--out",
+                                  (d / "out").string()},
+                                 d / "log", 120.0);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = slurp(d / "out" / "sweep.csv");
+  EXPECT_NE(csv.find(",ok,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("exit status 4"), std::string::npos) << csv;
+}
+
+// Finding 3: a truncated or bit-flipped trajectory made render replace the frames and exit 0.
+TEST(HostileCli, RenderRefusesADamagedTrajectoryAndKeepsTheFrames) {
+  const fs::path d = dir();
+  const fs::path run = d / "R";
+  ASSERT_EQ(runLimited({"run", kDefault, "--quiet", "--set", "run.time_limit=10", "--frames", "--size", "64x64",
+                        "--out", run.string()},
+                       d / "log")
+                .status,
+            0);
+  const std::string good = slurp(run / "trajectory.bin");
+  const auto frames = fileHashes(run / "frames");
+  const auto overview = base::fnv1a64(slurp(run / "overview.png"));
+  ASSERT_GT(frames.size(), 10u);
+  std::vector<std::pair<std::string, std::string>> damaged;
+  damaged.push_back({"truncated to 240 bytes", good.substr(0, 240)});
+  damaged.push_back({"truncated mid-file", good.substr(0, good.size() / 2 + 3)});
+  for (const std::size_t at : {std::size_t{12}, std::size_t{13}, std::size_t{15}, good.size() / 3, good.size() - 9}) {
+    std::string flipped = good;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x40);
+    damaged.push_back({"bit flipped at byte " + std::to_string(at), flipped});
+  }
+  for (const auto& [what, bytes] : damaged) {
+    spit(run / "trajectory.bin", bytes);
+    const CliResult r = runLimited({"render", run.string(), "--size", "64x64", "--quiet"}, d / "render-log");
+    EXPECT_NE(r.status, 0) << what;
+    EXPECT_NE(r.status, -1) << what << ": render hung";
+    EXPECT_EQ(fileHashes(run / "frames"), frames) << what << ": frames changed";
+    EXPECT_EQ(base::fnv1a64(slurp(run / "overview.png")), overview) << what;
+  }
+  // Nothing of the failed renderings is left behind.
+  for (const auto& entry : fs::directory_iterator(run)) {
+    EXPECT_NE(entry.path().filename().string().rfind(".render-", 0), 0u) << entry.path();
+  }
+  // A good trajectory renders, and replaces the whole set: every 4th record only, no stale frame.
+  spit(run / "trajectory.bin", good);
+  spit(run / "frames" / "notes.txt", "mine");
+  const CliResult r = runLimited({"render", run.string(), "--size", "64x64", "--every", "4", "--quiet"}, d / "log2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(countFrames(run / "frames"), (frames.size() + 3) / 4);
+  EXPECT_EQ(slurp(run / "frames" / "notes.txt"), "mine");
+}
+
+// Finding 8: a second run into the same folder mixed its frames with the first one's, and an
+// interrupted rerun truncated metrics.csv and trajectory.bin.
+TEST(HostileCli, RerunRefusesAFolderWithOutputsAndOverwriteReplacesTheWholeSet) {
+  const fs::path d = dir();
+  const fs::path out = d / "D";
+  ASSERT_EQ(runLimited({"run", kDefault, "--quiet", "--set", "run.time_limit=10", "--frames", "--size", "64x64",
+                        "--out", out.string()},
+                       d / "log")
+                .status,
+            0);
+  const auto first = fileHashes(out);
+  const std::size_t first_frames = countFrames(out / "frames");
+  spit(out / "my-notes.txt", "keep me");
+
+  CliResult r = runLimited({"run", kDefault, "--quiet", "--set", "run.time_limit=5", "--out", out.string()}, d / "log");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--overwrite"), std::string::npos) << r.err;
+  auto now = fileHashes(out);
+  now.erase("my-notes.txt");
+  EXPECT_EQ(now, first);
+
+  r = runLimited({"run", kDefault, "--quiet", "--overwrite", "--set", "run.time_limit=5", "--frames", "--size",
+                  "64x64", "--out", out.string()},
+                 d / "log");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_LT(countFrames(out / "frames"), first_frames) << "stale frames of the first run are left";
+  EXPECT_EQ(slurp(out / "my-notes.txt"), "keep me");
+  const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(summary["time_limit_s"], 5.0);
+  for (const auto& entry : fs::directory_iterator(d)) {
+    EXPECT_EQ(entry.path().filename().string().find(".new-"), std::string::npos) << entry.path();
+  }
+}
+
+TEST(HostileCli, InterruptedOverwriteLeavesTheEarlierRunUntouched) {
+  const fs::path d = dir();
+  const fs::path out = d / "D";
+  ASSERT_EQ(runLimited({"run", kDefault, "--quiet", "--set", "run.time_limit=5", "--out", out.string()}, d / "log")
+                .status,
+            0);
+  const auto before = fileHashes(out);
+  // No shepherd: the run goes on until it is stopped.
+  const int pid = herdsim::test::startHerdsim({"run", kDefault, "--quiet", "--overwrite", "--set", "shepherds.count=0",
+                                               "--set", "shepherds.start=[]", "--set", "run.time_limit=100000",
+                                               "--out", out.string()},
+                                              d / "log2");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(pid, SIGINT);
+  const base::ChildExit exit = base::waitFor(pid);
+  EXPECT_EQ(exit.shellStatus(), 128 + SIGINT) << exit.describe();
+  EXPECT_EQ(fileHashes(out), before);
+}
+
+// Finding 8: `name: "../../x"` went unsanitised into the default output path.
+TEST(HostileCli, ScenarioNameIsSanitisedIntoTheDefaultOutputPath) {
+  const fs::path d = dir();
+  fs::create_directories(d / "work");
+  spit(d / "evil.yaml", "name: \"../../escaped\"\nrun:\n  time_limit: 1\n");
+  spit(d / "abs.yaml", "name: \"/tmp/herdsim-abs-escape\"\nrun:\n  time_limit: 1\n");
+  fs::remove_all("/tmp/herdsim-abs-escape-1");
+  ASSERT_EQ(runLimited({"run", (d / "evil.yaml").string(), "--quiet"}, d / "log", 60.0, {}, d / "work").status, 0);
+  ASSERT_EQ(runLimited({"run", (d / "abs.yaml").string(), "--quiet"}, d / "log", 60.0, {}, d / "work").status, 0);
+  EXPECT_FALSE(fs::exists(d / "escaped-1"));
+  EXPECT_FALSE(fs::exists(d.parent_path() / "escaped-1"));
+  EXPECT_FALSE(fs::exists("/tmp/herdsim-abs-escape-1"));
+  std::size_t runs = 0;
+  for (const auto& entry : fs::directory_iterator(d / "work" / "runs")) {
+    EXPECT_TRUE(fs::exists(entry.path() / "summary.json")) << entry.path();
+    ++runs;
+  }
+  EXPECT_EQ(runs, 2u);
+}
+
+// Finding 2: `label --out d` onto a device node replaced the node with a regular file.
+TEST(HostileCli, LabelOutOntoADeviceNodeKeepsTheNode) {
+  const fs::path d = dir();
+  const fs::path node = d / "dev";
+  if (::mknod(node.c_str(), S_IFCHR | 0666, ::makedev(1, 3)) != 0) GTEST_SKIP() << "mknod needs root";
+  const CliResult r = runLimited({"label", "--points", (kSource / "scenarios" / "samples" / "flocks.csv").string(),
+                                  "--comm-range", "1", "--out", node.string()},
+                                 d / "log");
+  EXPECT_EQ(r.status, 0) << r.err;
+  struct stat info {};
+  ASSERT_EQ(::stat(node.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISCHR(info.st_mode));
+}
+
+// Finding 9: inputs that are not regular files (a FIFO blocked for ever, a directory ran the
+// defaults, /dev/zero read gigabytes) are refused before reading.
+TEST(HostileCli, ScenarioThatIsNotARegularFileIsRefused) {
+  const fs::path d = dir();
+  ASSERT_EQ(::mkfifo((d / "fifo.yaml").c_str(), 0644), 0);
+  for (const std::string& input : {(d / "fifo.yaml").string(), (kSource / "scenarios").string(), std::string("/dev/zero")}) {
+    for (const char* command : {"run", "validate"}) {
+      const CliResult r = runLimited({command, input}, d / "log", 20.0);
+      EXPECT_EQ(r.status, 1) << command << " " << input << "\n" << r.err;
+      EXPECT_NE(r.err.find(input), std::string::npos) << r.err;
+    }
+  }
+}
+
+// Finding 9: stdout write errors were ignored (`schema --markdown > /dev/full` exited 0).
+TEST(HostileCli, StdoutWriteErrorExitsNonZero) {
+  const fs::path d = dir();
+  const CliResult r = runLimited({"schema", "--markdown"}, d / "log", 20.0, "/dev/full");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("standard output"), std::string::npos) << r.err;
+}
+
+// Finding 9: `--size 4294967312x16` parsed as 16x16; --size without frames was ignored.
+TEST(HostileCli, FrameSizeIsParsedStrictly) {
+  const fs::path d = dir();
+  for (const char* size : {"4294967312x16", "16x4294967312", "64x64x", "+64x64", "64 x64", "15x64", "x64"}) {
+    const CliResult r = runLimited({"run", kDefault, "--quiet", "--frames", "--size", size, "--set",
+                                    "run.time_limit=1", "--out", (d / "o").string()},
+                                   d / "log", 20.0);
+    EXPECT_EQ(r.status, 1) << size;
+    EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d / "o" / "summary.json")) << size;
+  }
+  const CliResult r = runLimited({"run", kDefault, "--quiet", "--size", "64x64", "--set", "run.time_limit=1", "--out",
+                                  (d / "o").string()},
+                                 d / "log", 20.0);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
+}
+
+// Finding 9: `sweep -j 0` was accepted, and bad flags exited 105 (CLI11's code).
+TEST(HostileCli, BadCommandLinesExitWithTheUserErrorStatus) {
+  const fs::path d = dir();
+  const std::string sweep_file = (kSource / "scenarios" / "sweeps" / "strombom-n-vs-N.yaml").string();
+  EXPECT_EQ(runLimited({"sweep", sweep_file, "-j", "0", "--dry-run"}, d / "log", 20.0).status, 1);
+  EXPECT_EQ(runLimited({"run", kDefault, "--no-such-flag"}, d / "log", 20.0).status, 1);
+  EXPECT_EQ(runLimited({"no-such-command"}, d / "log", 20.0).status, 1);
+  EXPECT_EQ(runLimited({"run"}, d / "log", 20.0).status, 1);
+  EXPECT_EQ(runLimited({"--help"}, d / "log", 20.0).status, 0);
+  EXPECT_EQ(runLimited({"--version"}, d / "log", 20.0).status, 0);
+}
+
+// Finding 9: `--quiet` still printed "stopping at the end of this tick".
+TEST(HostileCli, QuietSilencesTheStopMessage) {
+  const fs::path d = dir();
+  const int pid = herdsim::test::startHerdsim({"run", kDefault, "--quiet", "--set", "shepherds.count=0", "--set",
+                                               "shepherds.start=[]", "--set", "run.time_limit=100000", "--out",
+                                               (d / "out").string()},
+                                              d / "log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  ::kill(pid, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));  // two signals, not one coalesced
+  ::kill(pid, SIGINT);
+  const base::ChildExit exit = base::waitFor(pid);
+  EXPECT_EQ(exit.shellStatus(), 128 + SIGINT) << exit.describe();
+  EXPECT_EQ(slurp(d / "log" / "stderr"), "");
+}
+
+}  // namespace
