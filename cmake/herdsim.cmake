@@ -5,10 +5,14 @@ add_library(herdsim_warnings INTERFACE)
 target_compile_options(herdsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_library(herdsim_sanitize INTERFACE)
+# GCC's `undefined` leaves out float-cast-overflow (an inf or NaN cast to int: the hangs and
+# crashes of issue 15 went through such casts), so it is named. -UNDEBUG (after Release's
+# -DNDEBUG on the command line) keeps assert() on: sanitizer builds are for finding bugs.
 if(HERDSIM_SANITIZE)
   target_compile_options(herdsim_sanitize INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(herdsim_sanitize INTERFACE -fsanitize=address,undefined)
+    -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=undefined,float-cast-overflow
+    -UNDEBUG)
+  target_link_options(herdsim_sanitize INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # herdsim_add_library(NAME SOURCES... [DEPS ...] [PRIVATE_DEPS ...])
