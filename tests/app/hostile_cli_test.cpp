@@ -83,6 +83,14 @@ std::size_t countFrames(const fs::path& frames) {
   return n;
 }
 
+// A 64x64-frame run of the default scenario for `time_limit_s` into `out`.
+CliResult runWithFrames(const fs::path& out, int time_limit_s, const fs::path& log_dir) {
+  std::string limit = "run.time_limit=";  // appended, not "literal" + temporary: GCC 12 warns there
+  limit += std::to_string(time_limit_s);
+  return runLimited({"run", kDefault, "--quiet", "--set", limit, "--frames", "--size", "64x64", "--out", out.string()},
+                    log_dir);
+}
+
 // Finding 1: poses went to inf/NaN and SpatialHash::build looped for ever. Each of these
 // now ends by itself: status 4 and "diverged" when the poses break, or a normal end.
 class DivergingValue : public ::testing::TestWithParam<const char*> {};
@@ -156,11 +164,7 @@ TEST(HostileCli, SweepWithADivergingPointFinishes) {
 TEST(HostileCli, RenderRefusesADamagedTrajectoryAndKeepsTheFrames) {
   const fs::path d = dir();
   const fs::path run = d / "R";
-  ASSERT_EQ(runLimited({"run", kDefault, "--quiet", "--set", "run.time_limit=10", "--frames", "--size", "64x64",
-                        "--out", run.string()},
-                       d / "log")
-                .status,
-            0);
+  ASSERT_EQ(runWithFrames(run, 10, d / "log").status, 0);
   const std::string good = slurp(run / "trajectory.bin");
   const auto frames = fileHashes(run / "frames");
   const auto overview = base::fnv1a64(slurp(run / "overview.png"));
@@ -199,11 +203,7 @@ TEST(HostileCli, RenderRefusesADamagedTrajectoryAndKeepsTheFrames) {
 TEST(HostileCli, RerunRefusesAFolderWithOutputsAndOverwriteReplacesTheWholeSet) {
   const fs::path d = dir();
   const fs::path out = d / "D";
-  ASSERT_EQ(runLimited({"run", kDefault, "--quiet", "--set", "run.time_limit=10", "--frames", "--size", "64x64",
-                        "--out", out.string()},
-                       d / "log")
-                .status,
-            0);
+  ASSERT_EQ(runWithFrames(out, 10, d / "log").status, 0);
   const auto first = fileHashes(out);
   const std::size_t first_frames = countFrames(out / "frames");
   spit(out / "my-notes.txt", "keep me");

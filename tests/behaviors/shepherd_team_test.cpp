@@ -344,12 +344,18 @@ TEST(ShepherdTeam, PlansAroundStaticObstacles) {
   EXPECT_GT(aim.y, 14.0);  // heading for the wall's end at y = 30 m
 }
 
-TEST(ShepherdTeam, BlockedTargetsMoveTowardTheFlockUntilFree) {
+// A 40 x 40 grid of 0.5 m cells, free but for a wall across row `row`.
+OccupancyGrid wallAcrossRow(int row) {
   OccupancyGrid grid;
   grid.width = grid.height = 40;
   grid.cell_size = 0.5;
   grid.occupied.assign(40 * 40, 0);
-  for (int x = 0; x < 40; ++x) grid.occupied[static_cast<std::size_t>(20) * 40 + x] = 1;  // wall y in [10, 10.5)
+  for (int x = 0; x < 40; ++x) grid.occupied[static_cast<std::size_t>(row) * 40 + x] = 1;
+  return grid;
+}
+
+TEST(ShepherdTeam, BlockedTargetsMoveTowardTheFlockUntilFree) {
+  const OccupancyGrid grid = wallAcrossRow(20);  // wall y in [10, 10.5)
   // A point just inside the wall, flock above: the free point is above the wall, not below.
   const Vec2 p = freePointToward(&grid, {5.0, 10.2}, {5.0, 14.0});
   EXPECT_FALSE(grid.blockedAt(p));
@@ -363,11 +369,7 @@ TEST(ShepherdTeam, BlockedTargetsMoveTowardTheFlockUntilFree) {
 // Far points now walk only the part of the segment over the grid; the result is the one the
 // plain walk (samples at k half cells) finds.
 TEST(ShepherdTeam, FreePointTowardFromFarOffTheGridIsBoundedAndMatchesThePlainWalk) {
-  OccupancyGrid grid;
-  grid.width = grid.height = 40;
-  grid.cell_size = 0.5;
-  grid.occupied.assign(40 * 40, 0);
-  for (int x = 0; x < 40; ++x) grid.occupied[static_cast<std::size_t>(5) * 40 + x] = 1;  // wall y in [2.5, 3)
+  const OccupancyGrid grid = wallAcrossRow(5);  // wall y in [2.5, 3)
   const Vec2 toward{10.3, 17.0};
   for (const Vec2 from : {Vec2{10.3, -5000.0}, Vec2{-3000.0, -4000.0}, Vec2{10.3, 2.7}}) {
     const double step = 0.25, length = distance(from, toward);
