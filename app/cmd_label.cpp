@@ -1,6 +1,5 @@
 // `herdsim label`: connected components of a binary image, or flocks among sheep positions.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "base/edit_distance.hpp"
+#include "base/number_text.hpp"
 #include "commands.hpp"
 #include "csv_points.hpp"
 #include "flockid/grid_labeller.hpp"
@@ -22,8 +23,6 @@
 namespace herdsim::app {
 namespace {
 
-constexpr const char* kMethods = "exact|grid|compact-area|flock-blobs|perceived-centre";
-
 // Raw option text: every value is validated here, so that each bad input gets one message
 // in the same form.
 struct LabelOptions {
@@ -32,7 +31,7 @@ struct LabelOptions {
   std::string out;
   std::string comm_range;
   std::vector<std::string> observers;
-  std::string method = "grid";
+  std::string method{flockid::methodName(flockid::PointLabelConfig{}.method)};
   std::string cell_size;
   std::string connectivity = "8";
   std::string algorithm = "run-scan";
@@ -97,13 +96,6 @@ flockid::Observer observerOf(const std::string& text) {
   return flockid::Observer{{values[0], values[1]}, values[2]};
 }
 
-// Shortest text that reads back as the same double, so labels.csv round-trips positions.
-std::string exactText(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
 std::string fixed(double value, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
@@ -135,6 +127,21 @@ void printTable(const std::vector<std::string>& header, const std::vector<std::v
 
 void rejectUnless(bool allowed, const CLI::Option* option, const std::string& why) {
   if (!allowed && option->count() > 0) userError(option->get_name() + " " + why);
+}
+
+// The method named `name`, or a message listing them all (and the nearest, for a typo).
+const flockid::MethodInfo& methodOf(const std::string& name) {
+  if (const std::optional<flockid::Method> method = flockid::parseMethod(name)) return flockid::methodInfo(*method);
+  std::vector<std::string> names;
+  for (const flockid::MethodInfo& m : flockid::methods()) names.emplace_back(m.name);
+  const std::string near = base::didYouMean(name, names, 2);
+  userError("--method: unknown method " + inQuotes(name) + " (one of " + flockid::methodNames("|") + ")" +
+            (near.empty() ? "" : "; did you mean " + inQuotes(near) + "?"));
+}
+
+// "applies only to --method a and b" for an option that the methods a and b read.
+std::string onlyFor(bool flockid::MethodOptions::*option) {
+  return "applies only to --method " + flockid::methodNamesWith(option);
 }
 
 int runImage(const LabelOptions& options, const Given& given) {
@@ -189,17 +196,17 @@ int runPoints(const LabelOptions& options, const Given& given) {
   if (given.comm_range->count() == 0) userError("--points needs --comm-range R (sheep communication range, m)");
   flockid::PointLabelConfig config;
   config.comm_range = positiveNumber("--comm-range", options.comm_range);
-  const std::optional<flockid::Method> method = flockid::parseMethod(options.method);
-  if (!method) userError("--method: unknown method " + inQuotes(options.method) + " (one of " + kMethods + ")");
-  config.method = *method;
-  const bool grid = config.method == flockid::Method::Grid;
-  rejectUnless(grid, given.cell_size, "applies only to --method grid");
-  rejectUnless(grid, given.connectivity, "applies only to --image and --method grid");
-  rejectUnless(grid, given.algorithm, "applies only to --image and --method grid");
-  rejectUnless(config.method == flockid::Method::CompactArea || config.method == flockid::Method::FlockBlobs,
-               given.body_radius, "applies only to --method compact-area and flock-blobs");
-  rejectUnless(config.method == flockid::Method::CompactArea, given.compact_factor,
-               "applies only to --method compact-area");
+  const flockid::MethodInfo& method = methodOf(options.method);
+  const flockid::MethodOptions& reads = method.options;
+  config.method = method.method;
+  using Options = flockid::MethodOptions;
+  rejectUnless(reads.cell_size, given.cell_size, onlyFor(&Options::cell_size));
+  rejectUnless(reads.connectivity, given.connectivity,
+               "applies only to --image and --method " + flockid::methodNamesWith(&Options::connectivity));
+  rejectUnless(reads.grid_algorithm, given.algorithm,
+               "applies only to --image and --method " + flockid::methodNamesWith(&Options::grid_algorithm));
+  rejectUnless(reads.body_radius, given.body_radius, onlyFor(&Options::body_radius));
+  rejectUnless(reads.compact_factor, given.compact_factor, onlyFor(&Options::compact_factor));
   if (given.cell_size->count() > 0) config.cell_size = positiveNumber("--cell-size", options.cell_size);
   config.connectivity = connectivityOf(options.connectivity);
   config.grid_algorithm = algorithmOf(options.algorithm);
@@ -219,7 +226,7 @@ int runPoints(const LabelOptions& options, const Given& given) {
     std::ofstream& out = file.stream();
     out << "index,x,y,label\n";
     for (std::size_t i = 0; i < sheep.size(); ++i)
-      out << i << ',' << exactText(sheep[i].x) << ',' << exactText(sheep[i].y) << ','
+      out << i << ',' << base::formatShortest(sheep[i].x) << ',' << base::formatShortest(sheep[i].y) << ','
           << result.flock_of[i] << '\n';
     file.commit();
   }
@@ -237,17 +244,16 @@ int runPoints(const LabelOptions& options, const Given& given) {
                 plural(observers.size(), "observer", "observers").c_str(), sheep.size() - observed);
   }
   std::printf("method %s, comm range %s m", std::string(flockid::methodName(config.method)).c_str(),
-              exactText(config.comm_range).c_str());
-  if (grid) {
-    std::printf(", cell size %s m%s, %d-connectivity, %s scan",
-                exactText(config.cell_size > 0 ? config.cell_size : config.comm_range).c_str(),
-                config.cell_size > 0 ? "" : " (= comm range)", static_cast<int>(config.connectivity),
-                std::string(flockid::gridAlgorithmName(config.grid_algorithm)).c_str());
+              base::formatShortest(config.comm_range).c_str());
+  if (reads.cell_size) {
+    std::printf(", cell size %s m%s", base::formatShortest(config.cell_size > 0 ? config.cell_size : config.comm_range).c_str(),
+                config.cell_size > 0 ? "" : " (= comm range)");
   }
-  if (config.method == flockid::Method::CompactArea || config.method == flockid::Method::FlockBlobs)
-    std::printf(", body radius %s m", exactText(config.body_radius).c_str());
-  if (config.method == flockid::Method::CompactArea)
-    std::printf(", compact factor %s", exactText(config.compact_factor).c_str());
+  if (reads.connectivity) std::printf(", %d-connectivity", static_cast<int>(config.connectivity));
+  if (reads.grid_algorithm)
+    std::printf(", %s scan", std::string(flockid::gridAlgorithmName(config.grid_algorithm)).c_str());
+  if (reads.body_radius) std::printf(", body radius %s m", base::formatShortest(config.body_radius).c_str());
+  if (reads.compact_factor) std::printf(", compact factor %s", base::formatShortest(config.compact_factor).c_str());
   std::printf("\n%s found", plural(result.flocks.size(), "flock", "flocks").c_str());
   if (singles > 0) std::printf(" (%zu of them a single sheep)", singles);
   std::printf("\n");
@@ -288,6 +294,16 @@ int runLabel(const LabelOptions& options, const Given& given) {
   }
 }
 
+// --method's help: every method of the table with its summary.
+std::string methodHelp() {
+  std::string list;
+  for (const flockid::MethodInfo& m : flockid::methods()) {
+    if (!list.empty()) list += ", ";
+    list += std::string(m.name) + " (" + std::string(m.summary) + ")";
+  }
+  return "How flocks are found (--points): " + list + ".";
+}
+
 }  // namespace
 
 void registerLabel(CLI::App& app, int& exit_code) {
@@ -320,32 +336,31 @@ void registerLabel(CLI::App& app, int& exit_code) {
                                    "VISION metres (> 0); repeat for several. None: every sheep is "
                                    "observed.")
                        ->type_name("X,Y,VISION");
-  given.method = cmd->add_option("--method", options->method,
-                                 "How flocks are found (--points): grid (the study's method: "
-                                 "rasterise into cells and label the grid), exact (distance <= R, "
-                                 "connected components), compact-area (Lien et al. 2004), "
-                                 "flock-blobs (Harrison et al. 2010), perceived-centre (Razali et "
-                                 "al. 2010: one flock per observer).")
+  given.method = cmd->add_option("--method", options->method, methodHelp())
                      ->type_name("METHOD")
                      ->capture_default_str();
   given.cell_size = cmd->add_option("--cell-size", options->cell_size,
-                                    "Grid cell size in metres (> 0) for --method grid; default: "
-                                    "the comm range R.")
+                                    "Grid cell size in metres (> 0) for --method " +
+                                        flockid::methodNamesWith(&flockid::MethodOptions::cell_size) +
+                                        "; default: the comm range R.")
                         ->type_name("C");
   given.connectivity = cmd->add_option("--connectivity", options->connectivity,
-                                       "Which grid cells touch (--image and --method grid): 4 "
-                                       "(edges) or 8 (edges and corners).")
+                                       "Which grid cells touch (--image and --method " +
+                                           flockid::methodNamesWith(&flockid::MethodOptions::connectivity) +
+                                           "): 4 (edges) or 8 (edges and corners).")
                            ->type_name("4|8")
                            ->capture_default_str();
   given.algorithm = cmd->add_option("--algorithm", options->algorithm,
-                                    "Grid labelling scan (--image and --method grid): run-scan "
-                                    "(bit-parallel runs, the fast default) or two-pass (the study's "
-                                    "Rosenfeld-Pfaltz pixel scan); both give identical labels.")
+                                    "Grid labelling scan (--image and --method " +
+                                        flockid::methodNamesWith(&flockid::MethodOptions::grid_algorithm) +
+                                        "): run-scan (bit-parallel runs, the fast default) or two-pass "
+                                        "(the study's Rosenfeld-Pfaltz pixel scan); both give identical labels.")
                         ->type_name("ALG")
                         ->capture_default_str();
   given.body_radius = cmd->add_option("--body-radius", options->body_radius,
-                                      "Sheep body radius in metres (> 0) for compact-area and "
-                                      "flock-blobs; default 0.5.")
+                                      "Sheep body radius in metres (> 0) for " +
+                                          flockid::methodNamesWith(&flockid::MethodOptions::body_radius) +
+                                          "; default 0.5.")
                           ->type_name("M");
   given.compact_factor = cmd->add_option("--compact-factor", options->compact_factor,
                                          "Factor s (> 0) of the compact-area radius "

@@ -51,8 +51,7 @@ std::vector<flockid::Method> parseMethods(const std::string& text, const std::st
   for (const std::string& item : splitList(text)) {
     const auto method = flockid::parseMethod(item);
     if (!method) {
-      throw CLI::ValidationError(option, "unknown method '" + item +
-                                             "' (grid, exact, compact-area, flock-blobs, perceived-centre)");
+      throw CLI::ValidationError(option, "unknown method '" + item + "' (" + flockid::methodNames(", ") + ")");
     }
     methods.push_back(*method);
   }

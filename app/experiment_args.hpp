@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "flockid/methods.hpp"
 #include "study/compare_runs.hpp"
 #include "study/standalone_experiment.hpp"
 
@@ -18,7 +19,7 @@ namespace herdsim::app {
 struct StandaloneArgs {
   int sets = 10;
   std::string sizes = "6,10,20,40";
-  std::string methods = "grid,exact,compact-area,flock-blobs,perceived-centre";
+  std::string methods = flockid::methodNames(",");
   std::string algorithms = "run-scan,two-pass";
   std::uint64_t seed = 1;
   int repeats = 25;

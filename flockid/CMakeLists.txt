@@ -7,6 +7,7 @@ herdsim_add_library(flockid
     src/exact_labeller.cpp
     src/flock_blobs.cpp
     src/grid_points_labeller.cpp
+    src/methods.cpp
     src/metrics.cpp
     src/perceived_centre.cpp
     src/point_labeller.cpp

@@ -2,37 +2,10 @@
 #include "flockid/point_labeller.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cassert>
 #include <cmath>
 
 namespace flockid {
-namespace {
-
-constexpr std::array<std::pair<std::string_view, Method>, 5> kMethodNames{{
-    {"grid", Method::Grid},
-    {"exact", Method::Exact},
-    {"compact-area", Method::CompactArea},
-    {"flock-blobs", Method::FlockBlobs},
-    {"perceived-centre", Method::PerceivedCentre},
-}};
-
-}  // namespace
-
-std::string_view methodName(Method method) {
-  for (const auto& [name, value] : kMethodNames) {
-    if (value == method) return name;
-  }
-  assert(false && "unknown Method");
-  return "unknown";
-}
-
-std::optional<Method> parseMethod(std::string_view name) {
-  for (const auto& [text, value] : kMethodNames) {
-    if (text == name) return value;
-  }
-  return std::nullopt;
-}
 
 void PointLabeller::label(std::span<const Vec2> sheep, std::span<const Observer> observers,
                           const PointLabelConfig& config, PointLabels& out) {
@@ -66,30 +39,12 @@ void PointLabeller::label(std::span<const Vec2> sheep, std::span<const Observer>
   // With every sheep observed the method writes straight into the output.
   std::vector<std::int32_t>& labels = everyone ? out.flock_of : labels_;
   labels.resize(m);
-  std::int32_t flocks = 0;
-  switch (config.method) {
-    case Method::Grid:
-      flocks = grid_.label(points, config.cell_size > 0.0 ? config.cell_size : config.comm_range,
-                           config.connectivity, labels, CellIndex::Auto, config.grid_algorithm);
-      last_work_bytes_ = grid_.lastWorkBytes();
-      break;
-    case Method::Exact:
-      flocks = exact_.label(points, config.comm_range, labels);
-      last_work_bytes_ = exact_.lastWorkBytes();
-      break;
-    case Method::CompactArea:
-      flocks = compact_area_.label(points, observers, config.body_radius, config.compact_factor, labels);
-      last_work_bytes_ = compact_area_.lastWorkBytes();
-      break;
-    case Method::FlockBlobs:
-      flocks = flock_blobs_.label(points, config.body_radius, labels);
-      last_work_bytes_ = flock_blobs_.lastWorkBytes();
-      break;
-    case Method::PerceivedCentre:
-      flocks = perceived_centre_.label(points, observers, labels);
-      last_work_bytes_ = perceived_centre_.lastWorkBytes();
-      break;
-  }
+  const auto index = static_cast<std::size_t>(config.method);
+  if (labellers_.size() <= index) labellers_.resize(methods().size());
+  std::unique_ptr<MethodLabeller>& method = labellers_[index];
+  if (!method) method = methodInfo(config.method).make();
+  const std::int32_t flocks = method->label(MethodCall{points, observers, config, labels});
+  last_work_bytes_ = method->lastWorkBytes();
   // The front end's own per-sheep buffers (only when observers select a subset).
   if (!everyone) last_work_bytes_ += m * (2 * sizeof(std::int32_t) + sizeof(Vec2));
 

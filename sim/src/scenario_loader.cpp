@@ -17,23 +17,15 @@
 namespace sim {
 
 // flockid must not know about the loader's Choice vocabulary, so its enum gets its names here,
-// from flockid's own methodName (declared before the visitors so that their unqualified
+// from flockid's method table (declared before the visitors so that their unqualified
 // `choices(E{})` finds it next to sim's other overloads).
 std::span<const Choice<flockid::Method>> choices(flockid::Method);
 std::span<const Choice<flockid::GridAlgorithm>> choices(flockid::GridAlgorithm);
 
-namespace {
-
-constexpr flockid::Method kAllMethods[] = {flockid::Method::Grid, flockid::Method::Exact,
-                                           flockid::Method::CompactArea, flockid::Method::FlockBlobs,
-                                           flockid::Method::PerceivedCentre};
-
-}  // namespace
-
 std::span<const Choice<flockid::Method>> choices(flockid::Method) {
   static const auto table = [] {
-    std::array<Choice<flockid::Method>, std::size(kAllMethods)> t{};
-    for (std::size_t i = 0; i < t.size(); ++i) t[i] = {flockid::methodName(kAllMethods[i]), kAllMethods[i]};
+    std::vector<Choice<flockid::Method>> t;
+    for (const flockid::MethodInfo& m : flockid::methods()) t.push_back({m.name, m.method});
     return t;
   }();
   return table;

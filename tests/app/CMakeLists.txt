@@ -7,3 +7,5 @@ herdsim_add_test(test_run_cli SOURCES run_cli_test.cpp DEPS sim nlohmann_json::n
 add_dependencies(test_run_cli herdsim)
 herdsim_add_test(test_validate_cli SOURCES validate_cli_test.cpp DEPS sim)
 add_dependencies(test_validate_cli herdsim)
+herdsim_add_test(test_methods_cli SOURCES methods_cli_test.cpp DEPS flockid nlohmann_json::nlohmann_json)
+add_dependencies(test_methods_cli herdsim)

@@ -25,7 +25,7 @@ PointLabelConfig exactConfig(double range) {
 }
 
 TEST(PointLabeller, MethodNamesRoundTrip) {
-  for (Method m : {Method::Grid, Method::Exact, Method::CompactArea, Method::FlockBlobs, Method::PerceivedCentre}) {
+  for (Method m : allMethods()) {
     EXPECT_EQ(parseMethod(methodName(m)), m);
   }
   EXPECT_EQ(methodName(Method::CompactArea), "compact-area");
@@ -35,7 +35,7 @@ TEST(PointLabeller, MethodNamesRoundTrip) {
 }
 
 TEST(PointLabeller, EmptyInputForEveryMethod) {
-  for (Method m : {Method::Grid, Method::Exact, Method::CompactArea, Method::FlockBlobs, Method::PerceivedCentre}) {
+  for (Method m : allMethods()) {
     PointLabelConfig c;
     c.method = m;
     const PointLabels out = run({}, {}, c);
@@ -110,7 +110,7 @@ TEST(PointLabeller, VisionRadiusIsInclusiveAndObserversCombine) {
 
 TEST(PointLabeller, FlocksAreCanonicalWithGeometry) {
   SplitMix64 rng(23);
-  for (Method m : {Method::Grid, Method::Exact, Method::CompactArea, Method::FlockBlobs, Method::PerceivedCentre}) {
+  for (Method m : allMethods()) {
     for (int trial = 0; trial < 10; ++trial) {
       const auto sheep = test::clusteredPoints(rng, 150, 5, 40.0, 4.0);
       const std::vector<Observer> observers{{{10, 10}, 25.0}, {{30, 30}, 20.0}};
@@ -213,8 +213,7 @@ TEST(PointLabeller, WorkBytesFollowTheLastCall) {
   SplitMix64 rng(5);
   PointLabeller labeller;
   PointLabels out;
-  for (const Method method : {Method::Grid, Method::Exact, Method::CompactArea, Method::FlockBlobs,
-                              Method::PerceivedCentre}) {
+  for (const Method method : allMethods()) {
     PointLabelConfig config;
     config.method = method;
     const std::vector<Vec2> big = test::uniformPoints(rng, 400, 60.0), small = test::uniformPoints(rng, 4, 3.0);

@@ -8,48 +8,11 @@
 #include <optional>
 #include <vector>
 
-#include "flockid/compact_area.hpp"
 #include "flockid/enclosing_circle.hpp"
-#include "flockid/exact_labeller.hpp"
-#include "flockid/flock_blobs.hpp"
-#include "flockid/grid_labeller.hpp"
-#include "flockid/grid_points_labeller.hpp"
-#include "flockid/perceived_centre.hpp"
+#include "flockid/methods.hpp"
 #include "flockid/types.hpp"
 
 namespace flockid {
-
-/// How flocks are found among the observed sheep.
-enum class Method {
-  Grid,             ///< the study's method: rasterise into cells, label the grid (8-conn default)
-  Exact,            ///< neighbours iff distance <= comm_range; components via spatial hash
-  CompactArea,      ///< Lien et al. 2004: visibility groups split by compact-area circles
-  FlockBlobs,       ///< Harrison et al. 2010 (DEFORM): occupancy grid, cell = sheep diameter
-  PerceivedCentre,  ///< Razali et al. 2010: one flock per observer, all sheep it sees
-};
-
-/// Name used in scenario files and on the command line ("grid", "exact", "compact-area",
-/// "flock-blobs", "perceived-centre").
-std::string_view methodName(Method method);
-/// Parses a method name; std::nullopt when unknown.
-std::optional<Method> parseMethod(std::string_view name);
-
-/// Parameters of point labelling. Defaults follow the study.
-struct PointLabelConfig {
-  Method method = Method::Grid;
-  double comm_range = 1.0;     ///< m, > 0: sheep communication range R
-  double cell_size = 0.0;      ///< m, grid method cell size; 0 means comm_range
-  Connectivity connectivity = Connectivity::Eight;  ///< grid method neighbourhood
-  /// Grid method scan: the run scan (default) or the study's two-pass pixel scan; both give
-  /// identical labels.
-  GridAlgorithm grid_algorithm = GridAlgorithm::RunScan;
-  double body_radius = 0.5;    ///< m, sheep body radius (compact-area, flock-blobs)
-  /// Compact-area factor s in R(n) = body_radius*sqrt(2n)*s; 1 is Lien et al.'s compact area.
-  double compact_factor = 1.0;
-  /// Compute each flock's centre, centre_radius and enclosing circle. false leaves them zero
-  /// and reports only ids and member counts ("labels only", e.g. for benchmarks).
-  bool geometry = true;
-};
 
 /// One identified flock.
 struct Flock {
@@ -68,7 +31,8 @@ struct PointLabels {
 
 /// Reusable point labeller: keeps its hash tables, grids and union-find buffers between
 /// calls, so a shepherd calling it every control tick allocates nothing in steady state
-/// with the grid and exact methods (the baselines allocate a little per call).
+/// with the grid and exact methods (the baselines allocate a little per call). Each method's
+/// labeller comes from its row of methods() on first use.
 ///
 /// Observation: sheep i is observed iff some observer o has
 /// (x_i - x_o)^2 + (y_i - y_o)^2 <= vision_radius_o^2 (inclusive, in double precision);
@@ -101,11 +65,8 @@ class PointLabeller {
   std::vector<std::int32_t> labels_;    // per observed sheep: canonical flock id
   std::vector<std::int32_t> start_;     // per flock: first slot in grouped_
   std::vector<Vec2> grouped_;           // observed positions grouped by flock
-  ExactLabeller exact_;
-  GridPointsLabeller grid_;
-  CompactAreaLabeller compact_area_;
-  FlockBlobsLabeller flock_blobs_;
-  PerceivedCentreLabeller perceived_centre_;
+  // Per method (indexed by Method), its labeller, made on first use.
+  std::vector<std::unique_ptr<MethodLabeller>> labellers_;
   std::size_t last_work_bytes_ = 0;
 };
 

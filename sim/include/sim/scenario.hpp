@@ -265,7 +265,7 @@ struct FlockidConfig {
 
   template <class V>
   void describe(V& v) {
-    v.field("method", method, "", "grid | exact | compact-area | flock-blobs | perceived-centre");
+    v.field("method", method, "", flockid::methodChoices());
     v.field("comm_range", comm_range, "m", "sheep communication range", Limits::positive());
     v.field("cell_size", cell_size, "m", "grid cell size (0: comm_range)", Limits::nonNegative());
     v.field("connectivity", connectivity, "", "4 or 8", Limits::range(4, 8));

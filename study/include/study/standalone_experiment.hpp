@@ -34,9 +34,7 @@ std::vector<Labelling> labellingsOf(const std::vector<flockid::Method>& methods,
 struct StandaloneOptions {
   int sets = 10;                                  ///< scene sets per workspace size
   std::vector<int> sizes{6, 10, 20, 40};          ///< workspace sides, cells (1 cell = 1 m)
-  std::vector<flockid::Method> methods{flockid::Method::Grid, flockid::Method::Exact,
-                                       flockid::Method::CompactArea, flockid::Method::FlockBlobs,
-                                       flockid::Method::PerceivedCentre};
+  std::vector<flockid::Method> methods = flockid::allMethods();  ///< every method
   /// Scans the grid method runs with (each its own labelling).
   std::vector<flockid::GridAlgorithm> algorithms{flockid::GridAlgorithm::RunScan, flockid::GridAlgorithm::TwoPass};
   std::uint64_t seed = 1;                         ///< seed of the scene generator
