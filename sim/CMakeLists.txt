@@ -24,4 +24,4 @@ herdsim_add_library(sim
 )
 
 # Headless runs (`herdsim run`): the run loop, its outputs (metrics, summary, trajectory), progress.
-target_sources(sim PRIVATE src/runner.cpp src/trajectory.cpp src/progress.cpp)
+target_sources(sim PRIVATE src/metrics_columns.cpp src/runner.cpp src/trajectory.cpp src/progress.cpp)

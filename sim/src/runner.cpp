@@ -9,15 +9,14 @@
 #include <csignal>
 #include <chrono>
 #include <cstring>
-#include <fstream>
-#include <set>
-#include <sstream>
 #include <stdexcept>
 
+#include "base/hash.hpp"
 #include "base/json_writer.hpp"
 #include "base/number_text.hpp"
 #include "flockid/metrics.hpp"
 #include "sim/atomic_file.hpp"
+#include "sim/metrics_columns.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/trajectory.hpp"
 
@@ -51,32 +50,28 @@ class MetricsWriter final : public TickObserver {
     const flockid::PointLabels& actual = world.actualFlocks();
     const Identification& ident = report.identification != nullptr ? *report.identification : world.identification();
     const std::vector<std::int32_t> detected = identifiedFlocks(ident, sheep);
-    const flockid::PartitionMetrics m = flockid::comparePartitions(actual.flock_of, detected);
-    const flockid::PartitionMetrics visible = flockid::compareVisible(actual.flock_of, detected);
     const Cohesion cohesion = herdCohesion(world.poses().first(static_cast<std::size_t>(sheep)));
     double label_us = 0.0;
     if (report.identified) {
       for (const IdentifyView& view : ident.views) label_us += view.label_us;
     }
-    char cells[768];
-    std::snprintf(cells, sizeof cells,
-                  "%lld,%.6f,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%lld,%d,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f",
-                  static_cast<long long>(world.tick()), world.time(), world.sheepInGoal(),
-                  static_cast<int>(actual.flocks.size()), m.detected_flocks, m.flock_accuracy, m.member_accuracy,
-                  m.strict_flock_accuracy, m.strict_member_accuracy, m.adjusted_rand,
-                  static_cast<long long>(m.observed), visible.actual_flocks, visible.flock_accuracy,
-                  visible.strict_flock_accuracy, cohesion.max, cohesion.mean, label_us,
-                  report.identified ? report.phases.identify_us : 0.0, report.phases.total_us);
-    std::string row = cells;
-    const auto modes = world.shepherdModes();
-    const auto paths = world.shepherdPathLengths();
-    for (std::size_t h = 0; h < modes.size(); ++h) {
-      const std::string_view mode = behaviors::modeName(modes[h]);
-      std::snprintf(cells, sizeof cells, ",%.*s,%.3f", static_cast<int>(mode.size()), mode.data(), paths[h]);
-      row += cells;
-    }
-    row += '\n';
-    write(row);
+    MetricsSample sample;
+    sample.tick = world.tick();
+    sample.time_s = world.time();
+    sample.sheep_in_goal = world.sheepInGoal();
+    sample.actual_flocks = static_cast<int>(actual.flocks.size());
+    sample.all = flockid::comparePartitions(actual.flock_of, detected);
+    sample.visible = flockid::compareVisible(actual.flock_of, detected);
+    sample.cohesion_max_m = cohesion.max;
+    sample.cohesion_mean_m = cohesion.mean;
+    sample.label_us = label_us;
+    sample.identify_us = report.identified ? report.phases.identify_us : 0.0;
+    sample.tick_us = report.phases.total_us;
+    sample.modes = world.shepherdModes();
+    sample.path_lengths_m = world.shepherdPathLengths();
+    row_.clear();
+    appendMetricsRow(sample, row_);
+    write(row_);
     ++rows_;
   }
 
@@ -100,6 +95,7 @@ class MetricsWriter final : public TickObserver {
   }
 
   std::int64_t& rows_;
+  std::string row_;  // the row being written, kept to reuse its buffer
   std::filesystem::path path_;
   int fd_ = -1;
   int every_ = 1;
@@ -199,31 +195,11 @@ Cohesion herdCohesion(std::span<const behaviors::Pose> sheep) {
   return c;
 }
 
-std::string metricsHeader(int shepherds) {
-  std::string header =
-      "tick,time_s,sheep_in_goal,actual_flocks,identified_flocks,flock_accuracy,member_accuracy,"
-      "strict_flock_accuracy,strict_member_accuracy,adjusted_rand,seen_sheep,visible_flocks,"
-      "visible_flock_accuracy,visible_strict_flock_accuracy,cohesion_max_m,cohesion_mean_m,label_us,"
-      "identify_us,tick_us";
-  for (int h = 0; h < shepherds; ++h) {
-    const std::string s = "shepherd" + std::to_string(h);
-    header += "," + s + "_mode," + s + "_path_m";
-  }
-  return header;
-}
-
 Runner::Runner(World& world, RunOptions options) : world_(world), options_(std::move(options)) {
   scenario_yaml_ = dumpScenario(world_.scenario());
-  scenario_hash_ = fnv1a64(scenario_yaml_);
+  scenario_hash_ = base::fnv1a64(scenario_yaml_);
   const std::string& source = world_.scenario().source_path;
-  if (!source.empty()) {
-    std::ifstream in(source, std::ios::binary);
-    if (in) {
-      std::stringstream text;
-      text << in.rdbuf();
-      file_hash_ = fnv1a64(text.str());
-    }
-  }
+  if (!source.empty()) file_hash_ = base::fnv1a64File(source);
 }
 
 Runner::~Runner() = default;

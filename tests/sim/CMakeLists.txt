@@ -10,7 +10,7 @@ herdsim_add_test(test_world SOURCES world_test.cpp DEPS sim)
 herdsim_add_test(test_scenario_loader SOURCES scenario_loader_test.cpp DEPS sim)
 find_package(nlohmann_json REQUIRED)
 herdsim_add_test(test_trajectory SOURCES trajectory_test.cpp DEPS sim)
-herdsim_add_test(test_runner SOURCES runner_test.cpp DEPS sim nlohmann_json::nlohmann_json)
+herdsim_add_test(test_runner SOURCES runner_test.cpp metrics_columns_test.cpp DEPS sim nlohmann_json::nlohmann_json)
 # The floor plan of scenarios/obstacles-bitmap.yaml (tools/floorplan.hpp) and its check.
 find_package(PNG REQUIRED)
 add_executable(make_floorplan ${PROJECT_SOURCE_DIR}/tools/make_floorplan.cpp)

@@ -8,8 +8,9 @@
 //
 // Outputs in RunOptions::out_dir (created if missing; existing files are replaced):
 //   scenario.yaml   the fully resolved scenario (dumpScenario), written before the first tick
-//   metrics.csv     one row per output.metrics_every ticks (columns in metricsHeader()); each
-//                   row goes to the file with one write(), so the file only holds whole rows
+//   metrics.csv     one row per output.metrics_every ticks (columns: metrics_columns.hpp and
+//                   docs/metrics.md); each row goes to the file with one write(), so the
+//                   file only holds whole rows
 //   trajectory.bin  when output.trajectory: see trajectory.hpp (tick 0 = the initial state)
 //   summary.json    written atomically before the first tick (outcome "running") and again
 //                   when the run ends or is stopped (outcome success | time_limit | interrupted)
@@ -25,6 +26,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/metrics_columns.hpp"
 #include "sim/progress.hpp"
 #include "sim/world.hpp"
 
@@ -109,21 +111,6 @@ struct Cohesion {
 };
 /// Cohesion of the sheep at `sheep` (zeros when there are none).
 Cohesion herdCohesion(std::span<const behaviors::Pose> sheep);
-
-/// The header line of metrics.csv for a world with `shepherds` shepherds (no newline):
-/// tick, time_s, sheep_in_goal, actual_flocks (flocks of the omniscient truth, World::
-/// actualFlocks: the fragmentation), identified_flocks, flock_accuracy, member_accuracy,
-/// strict_flock_accuracy, strict_member_accuracy and adjusted_rand (flockid::
-/// comparePartitions against the omniscient truth: all sheep), seen_sheep (sheep some view
-/// saw), visible_flocks, visible_flock_accuracy and visible_strict_flock_accuracy
-/// (flockid::compareVisible: the same truth restricted to the seen sheep), cohesion_max_m and
-/// cohesion_mean_m (herdCohesion), label_us (µs in the flockid calls alone, summed over the
-/// tick's views: IdentifyView::label_us), identify_us (µs of the whole identify phase: views,
-/// sorting, labelling, id tracking) and tick_us (µs of the whole tick); label_us and
-/// identify_us are 0 on ticks that did not label. Then per shepherd i shepherd<i>_mode
-/// (collecting | lining-up | driving | travelling | searching | idle) and shepherd<i>_path_m
-/// (distance driven so far).
-std::string metricsHeader(int shepherds);
 
 /// Runs one World to its end, writing the outputs described at the top of this header.
 class Runner {
