@@ -3,7 +3,7 @@
 // the same run, one thread, labels only.
 //
 // Every iteration labels the next of several pre-generated images, because relabelling one
-// image measures the caches rather than the labeller (FACTS.md). Output buffers are
+// image measures the caches rather than the labeller (docs/performance-notes.md). Output buffers are
 // allocated and touched once per size and reused, and every benchmark makes one untimed call
 // before timing, so first-touch page faults stay out of the numbers.
 //

@@ -5,7 +5,7 @@
 // (centres and Welzl circles) to show what it costs.
 //
 // Every iteration labels the next of several pre-generated point sets (fresh inputs: one set
-// relabelled in a loop would measure the caches, FACTS.md), with one PointLabeller reused
+// relabelled in a loop would measure the caches, docs/performance-notes.md), with one PointLabeller reused
 // throughout, as a shepherd reuses it every control tick; one untimed call per benchmark
 // warms its buffers so that first-touch page faults stay out of the numbers.
 //

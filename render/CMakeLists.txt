@@ -1,7 +1,8 @@
 # render: off-screen OSMesa renderer of world snapshots, PNG frame export.
 # Depends only on the plain snapshot header (sim/include/sim/snapshot.hpp and the
 # flockid/types.hpp it includes), never on the sim library. Links OSMesa alone: libGL
-# first in the link line makes glGetString return NULL and nothing render (FACTS.md).
+# first in the link line makes glGetString return NULL and nothing render
+# (docs/performance-notes.md).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # ISA-L's igzip compresses the frames' image data, ~5x faster than zlib at level 1.

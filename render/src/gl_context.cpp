@@ -21,8 +21,8 @@ std::string glString(GLenum name) {
 GlContext::GlContext(int width, int height)
     : width_(width), height_(height), buffer_(static_cast<std::size_t>(width) * height * 4) {
   if (width <= 0 || height <= 0) throw std::runtime_error("frame size must be positive");
-  // llvmpipe's own thread pool is slower than drawing in the calling thread here (FACTS.md);
-  // it reads the variable when the first context is made.
+  // llvmpipe's own thread pool is slower than drawing in the calling thread here
+  // (docs/performance-notes.md); it reads the variable when the first context is made.
   setenv("LP_NUM_THREADS", "0", 0);
   const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
                          OSMESA_DEPTH_BITS, 0,

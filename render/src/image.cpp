@@ -43,7 +43,8 @@ Image resizeArea(const Image& src, int width, int height) {
   const AxisWeights ax = axisWeights(src.width, width);
   const AxisWeights ay = axisWeights(src.height, height);
   // Horizontal pass into floats, then vertical pass into bytes. The float buffer is kept per
-  // thread: first touch of fresh pages cost more than the filtering here (FACTS.md).
+  // thread: first touch of fresh pages cost more than the filtering here
+  // (docs/performance-notes.md).
   thread_local std::vector<float> rows;
   rows.resize(static_cast<std::size_t>(src.height) * width * 3);
   const std::size_t src_stride = static_cast<std::size_t>(src.width) * 3, row_floats = static_cast<std::size_t>(width) * 3;

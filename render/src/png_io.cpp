@@ -49,7 +49,7 @@ bool usesIsal(const PngOptions& options) {
 
 // The zlib stream of an IDAT: every row behind a filter-type byte of 0 (NONE), compressed in
 // one shot by ISA-L. Buffers are per thread and reused: first touch of fresh pages costs more
-// than the compression here (FACTS.md).
+// than the compression here (docs/performance-notes.md).
 std::span<const std::uint8_t> isalIdat(const Image& image, int level) {
   thread_local std::vector<std::uint8_t> rows, level_buffer, idat;
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;

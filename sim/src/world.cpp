@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/hash.hpp"
 #include "flockid/truth.hpp"
 #include "world_impl.hpp"
 
@@ -45,7 +46,7 @@ World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
 
   linkQuietBox2dTimer();
   w.world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
-  // Continuous collision made crowded steps ~9x slower (FACTS.md); robots move ~1-2 cm per
+  // Continuous collision made crowded steps ~9x slower (docs/performance-notes.md); robots move ~1-2 cm per
   // step against radii of decimetres and walls a metre thick, so nothing tunnels without it.
   w.world->SetContinuousPhysics(false);
   // Robots are driven by velocity and nothing applies forces, so there are none to clear
@@ -293,10 +294,10 @@ void World::setPose(int robot, const behaviors::Pose& pose) {
 std::uint64_t World::stateHash() const {
   const Impl& w = *impl_;
   // FNV-1a over 64-bit words, each word pre-mixed so that nearby values spread.
-  std::uint64_t hash = 0xCBF29CE484222325ull;
+  std::uint64_t hash = base::kFnv1a64Basis;
   auto add = [&hash](std::uint64_t word) {
     std::uint64_t state = word;
-    hash = (hash ^ base::splitMix64(state)) * 0x100000001B3ull;
+    hash = (hash ^ base::splitMix64(state)) * base::kFnv1a64Prime;
   };
   auto bits = [](float f) { return static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)); };
   add(static_cast<std::uint64_t>(w.tick));
