@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "base/signals.hpp"
 #include "commands.hpp"
 #include "experiment_args.hpp"
 #include "scenario_input.hpp"
-#include "sim/stop_signals.hpp"
 #include "study/compare_runs.hpp"
 
 namespace herdsim::app {
@@ -64,7 +64,7 @@ void registerCompare(CLI::App& app, int& exit_code) {
     const sim::Scenario& scenario = loaded->scenario;
     const std::string own = scenarioLabelling(scenario);
     std::erase_if(c.also, [&](const study::Labelling& l) { return l.name() == own; });
-    sim::StopSignals signals;
+    base::StopSignals signals(kStopRepeatMessage);
     c.runs = args->runs;
     c.snapshots = args->snapshots;
     c.repeats = args->repeats;

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "base/signals.hpp"
 #include "commands.hpp"
 #include "experiment_args.hpp"
 #include "scenario_input.hpp"
-#include "sim/stop_signals.hpp"
 #include "study/compare_runs.hpp"
 #include "study/experiment_report.hpp"
 #include "study/standalone_experiment.hpp"
@@ -98,7 +98,7 @@ void registerExperiment(CLI::App& app, int& exit_code) {
     report.standalone = study::runStandalone(o);
     study::writeStandaloneCsvs(out, report.standalone);
 
-    sim::StopSignals signals;
+    base::StopSignals signals(kStopRepeatMessage);
     study::CompareOptions c;
     c.runs = paper->runs;
     c.out_dir = out;

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <utility>
 
+#include "base/number_text.hpp"
 #include "flockid/split_mix.hpp"
 
 namespace flockid {
@@ -23,12 +24,6 @@ std::int64_t drawCell(SplitMix64& rng, int size, Ok ok) {
     if (ok(static_cast<int>(c % size), static_cast<int>(c / size))) return c;
   }
   return -1;
-}
-
-std::string formatDouble(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
 }
 
 }  // namespace
@@ -132,18 +127,18 @@ std::string sceneToCsv(const Scene& scene) {
   out += "# set=" + std::to_string(scene.set_index) + "\n";
   out += "# seed=" + std::to_string(scene.seed) + "\n";
   out += "# method=" + std::string(methodName(t.method)) + "\n";
-  out += "# comm_range=" + formatDouble(t.comm_range) + "\n";
-  out += "# cell_size=" + formatDouble(t.cell_size) + "\n";
+  out += "# comm_range=" + base::formatShortest(t.comm_range) + "\n";
+  out += "# cell_size=" + base::formatShortest(t.cell_size) + "\n";
   out += "# connectivity=" + std::to_string(static_cast<int>(t.connectivity)) + "\n";
-  out += "# body_radius=" + formatDouble(t.body_radius) + "\n";
-  out += "# compact_factor=" + formatDouble(t.compact_factor) + "\n";
+  out += "# body_radius=" + base::formatShortest(t.body_radius) + "\n";
+  out += "# compact_factor=" + base::formatShortest(t.compact_factor) + "\n";
   out += "kind,x,y,radius,flock\n";
   for (const Observer& o : scene.observers) {
-    out += "observer," + formatDouble(o.position.x) + "," + formatDouble(o.position.y) + "," +
-           formatDouble(o.vision_radius) + ",\n";
+    out += "observer," + base::formatShortest(o.position.x) + "," + base::formatShortest(o.position.y) + "," +
+           base::formatShortest(o.vision_radius) + ",\n";
   }
   for (std::size_t i = 0; i < scene.sheep.size(); ++i) {
-    out += "sheep," + formatDouble(scene.sheep[i].x) + "," + formatDouble(scene.sheep[i].y) + ",," +
+    out += "sheep," + base::formatShortest(scene.sheep[i].x) + "," + base::formatShortest(scene.sheep[i].y) + ",," +
            std::to_string(i < scene.truth.size() ? scene.truth[i] : kUnseen) + "\n";
   }
   return out;

@@ -1,13 +1,11 @@
 // Figures 6-9 as gnuplot scripts and data (see figures.hpp).
 #include "study/figures.hpp"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
+#include "base/process.hpp"
 #include "sim/atomic_file.hpp"
 #include "study/statistics.hpp"
 
@@ -78,19 +76,26 @@ std::string seriesPanel(const std::string& title, const std::string& ylabel, con
 
 bool runGnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& script,
                 const std::filesystem::path& dir, std::string& note) {
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    note = "fork failed";
+  base::SpawnOptions options;
+  options.working_dir = dir;
+  // gnuplot's complaints go to our stderr, as if it had inherited it; where that cannot be
+  // reopened (a socket), they are dropped rather than the figures.
+  options.stderr_file = "/dev/stderr";
+  options.append = true;
+  const std::vector<std::string> argv{gnuplot.string(), script.filename().string()};
+  base::ChildExit exit;
+  try {
+    try {
+      exit = base::runToEnd(argv, options);
+    } catch (const std::runtime_error&) {
+      options.stderr_file.clear();
+      exit = base::runToEnd(argv, options);
+    }
+  } catch (const std::runtime_error& e) {
+    note = e.what();
     return false;
   }
-  if (pid == 0) {
-    if (::chdir(dir.c_str()) != 0) ::_exit(127);
-    ::execl(gnuplot.c_str(), gnuplot.c_str(), script.filename().c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!exit.ok()) {
     note = "gnuplot failed (see " + script.string() + ")";
     return false;
   }
@@ -99,18 +104,7 @@ bool runGnuplot(const std::filesystem::path& gnuplot, const std::filesystem::pat
 
 }  // namespace
 
-std::filesystem::path findGnuplot() {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return {};
-  std::stringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) continue;
-    const std::filesystem::path candidate = std::filesystem::path(dir) / "gnuplot";
-    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return {};
-}
+std::filesystem::path findGnuplot() { return base::findOnPath("gnuplot").value_or(std::filesystem::path()); }
 
 std::vector<Figure> makeFigures(const std::filesystem::path& dir, const std::filesystem::path& gnuplot,
                                 const std::vector<StandaloneRow>& standalone,
