@@ -42,9 +42,12 @@ function(herdsim_gtest_pch)
   target_precompile_headers(herdsim_gtest_pch PRIVATE <gtest/gtest.h>)
 endfunction()
 
-# herdsim_add_test(NAME SOURCES... [DEPS ...]): one GoogleTest executable registered with ctest.
+# herdsim_add_test(NAME [INTERNAL] SOURCES... [DEPS ...]): one GoogleTest executable registered
+# with ctest. INTERNAL: the test also tests a library's internal headers, which it includes by
+# their path from the project root ("flockid/src/cell_hash.hpp"); public headers are for other
+# layers, not for tests.
 function(herdsim_add_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(arg "INTERNAL" "" "SOURCES;DEPS" ${ARGN})
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_executable(${name} ${arg_SOURCES})
@@ -53,6 +56,9 @@ function(herdsim_add_test name)
   target_compile_definitions(${name} PRIVATE
     HERDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HERDSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(arg_INTERNAL)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  endif()
   if(HERDSIM_TEST_PCH)
     herdsim_gtest_pch()
     target_precompile_headers(${name} REUSE_FROM herdsim_gtest_pch)

@@ -1,11 +1,11 @@
 // Compact-area grouping after Lien et al. 2004 (see compact_area.hpp for the rules).
-#include "flockid/compact_area.hpp"
+#include "compact_area.hpp"
 
 #include <cassert>
 #include <cmath>
 #include <utility>
 
-#include "flockid/enclosing_circle.hpp"
+#include "enclosing_circle.hpp"
 #include "union_find.hpp"
 
 namespace flockid {

@@ -1,6 +1,6 @@
 // Smallest enclosing circle: Welzl, "Smallest enclosing disks (balls and ellipsoids)", 1991,
 // in the iterative form of de Berg et al., Computational Geometry, ch. 4.7 (MiniDisc).
-#include "flockid/enclosing_circle.hpp"
+#include "enclosing_circle.hpp"
 
 #include <algorithm>
 #include <cmath>

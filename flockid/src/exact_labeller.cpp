@@ -4,7 +4,7 @@
 // same or in 8-adjacent cells, and each cell is compared with itself and its forward half
 // stencil (E, SW, S, SE). Points are counting-sorted into cell order first: the comparisons
 // then walk flat arrays in memory order, which is what makes 10^6 points fit in tens of ms.
-#include "flockid/exact_labeller.hpp"
+#include "exact_labeller.hpp"
 
 #include <algorithm>
 #include <cassert>

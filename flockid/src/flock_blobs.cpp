@@ -1,5 +1,5 @@
 // Flock blobs after Harrison et al. 2010 (DEFORM): see flock_blobs.hpp.
-#include "flockid/flock_blobs.hpp"
+#include "flock_blobs.hpp"
 
 #include <cassert>
 

@@ -1,6 +1,6 @@
 // Rasterise-then-label: the study's method (connected-components labelling of a workspace grid
 // whose pixels are the sheep), with a hashed grid for extents a dense grid cannot afford.
-#include "flockid/grid_points_labeller.hpp"
+#include "grid_points_labeller.hpp"
 
 #include <algorithm>
 #include <cassert>

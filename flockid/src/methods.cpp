@@ -6,11 +6,11 @@
 #include <cassert>
 #include <vector>
 
-#include "flockid/compact_area.hpp"
-#include "flockid/exact_labeller.hpp"
-#include "flockid/flock_blobs.hpp"
-#include "flockid/grid_points_labeller.hpp"
-#include "flockid/perceived_centre.hpp"
+#include "compact_area.hpp"
+#include "exact_labeller.hpp"
+#include "flock_blobs.hpp"
+#include "grid_points_labeller.hpp"
+#include "perceived_centre.hpp"
 
 namespace flockid {
 namespace {

@@ -1,5 +1,5 @@
 // One flock per observer, after Razali et al. 2010 (see perceived_centre.hpp).
-#include "flockid/perceived_centre.hpp"
+#include "perceived_centre.hpp"
 
 #include <cassert>
 

@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "enclosing_circle.hpp"
+
 namespace flockid {
 
 void PointLabeller::label(std::span<const Vec2> sheep, std::span<const Observer> observers,

@@ -6,7 +6,7 @@
 #include <exception>
 #include <thread>
 
-#include "render/palette.hpp"
+#include "palette.hpp"
 #include "render/png_io.hpp"
 
 namespace render {

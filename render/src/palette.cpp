@@ -1,4 +1,4 @@
-#include "render/palette.hpp"
+#include "palette.hpp"
 
 #include <cmath>
 

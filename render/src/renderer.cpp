@@ -14,7 +14,7 @@
 #include "font_atlas.hpp"
 #include "gl.hpp"
 #include "gl_context.hpp"
-#include "render/palette.hpp"
+#include "palette.hpp"
 #include "shaders.hpp"
 
 namespace render {

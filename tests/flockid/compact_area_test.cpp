@@ -1,4 +1,4 @@
-#include "flockid/compact_area.hpp"
+#include "flockid/src/compact_area.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "flockid/enclosing_circle.hpp"
+#include "flockid/src/enclosing_circle.hpp"
 #include "flockid/metrics.hpp"
 #include "flockid/point_labeller.hpp"
 #include "flockid/split_mix.hpp"

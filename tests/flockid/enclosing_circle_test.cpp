@@ -1,4 +1,4 @@
-#include "flockid/enclosing_circle.hpp"
+#include "flockid/src/enclosing_circle.hpp"
 
 #include <gtest/gtest.h>
 

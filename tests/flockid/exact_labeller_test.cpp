@@ -1,4 +1,4 @@
-#include "flockid/exact_labeller.hpp"
+#include "flockid/src/exact_labeller.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "flockid/flock_blobs.hpp"
+#include "flockid/src/flock_blobs.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "flockid/grid_points_labeller.hpp"
+#include "flockid/src/grid_points_labeller.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "flockid/compact_area.hpp"
-#include "flockid/exact_labeller.hpp"
-#include "flockid/flock_blobs.hpp"
-#include "flockid/grid_points_labeller.hpp"
-#include "flockid/perceived_centre.hpp"
+#include "flockid/src/compact_area.hpp"
+#include "flockid/src/exact_labeller.hpp"
+#include "flockid/src/flock_blobs.hpp"
+#include "flockid/src/grid_points_labeller.hpp"
+#include "flockid/src/perceived_centre.hpp"
 #include "point_reference.hpp"
 
 namespace flockid {

@@ -1,4 +1,4 @@
-#include "flockid/perceived_centre.hpp"
+#include "flockid/src/perceived_centre.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "flockid/src/enclosing_circle.hpp"
 #include "point_reference.hpp"
 
 namespace flockid {

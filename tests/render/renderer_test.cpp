@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "render/palette.hpp"
+#include "render/src/palette.hpp"
 #include "render/png_io.hpp"
 #include "test_scene.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "render/palette.hpp"
+#include "render/src/palette.hpp"
 #include "render/renderer.hpp"
 #include "sim/world.hpp"
 

@@ -8,7 +8,6 @@
 #include <optional>
 #include <vector>
 
-#include "flockid/enclosing_circle.hpp"
 #include "flockid/methods.hpp"
 #include "flockid/types.hpp"
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <span>
 
-#include "flockid/grid_points_labeller.hpp"
+#include "grid_points_labeller.hpp"
 #include "flockid/types.hpp"
 
 namespace flockid {

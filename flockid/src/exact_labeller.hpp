@@ -6,8 +6,8 @@
 #include <span>
 #include <vector>
 
-#include "flockid/cell_hash.hpp"
-#include "flockid/cell_index.hpp"
+#include "cell_hash.hpp"
+#include "cell_index.hpp"
 #include "flockid/types.hpp"
 
 namespace flockid {
