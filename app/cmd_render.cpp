@@ -21,7 +21,7 @@
 #include "flockid/truth.hpp"
 #include "frame_output.hpp"
 #include "render/links.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/trajectory.hpp"
 #include "sim/world.hpp"
 

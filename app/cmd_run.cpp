@@ -17,7 +17,7 @@
 #include "frame_output.hpp"
 #include "scenario_input.hpp"
 #include "sim/runner.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/world.hpp"
 
 namespace herdsim::app {

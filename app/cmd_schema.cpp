@@ -3,7 +3,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/schema.hpp"
 
 namespace herdsim::app {
 

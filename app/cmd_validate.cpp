@@ -7,7 +7,7 @@
 
 #include "commands.hpp"
 #include "scenario_input.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/world.hpp"
 
 namespace herdsim::app {

@@ -9,7 +9,7 @@
 
 #include "render/frame_exporter.hpp"
 #include "sim/runner.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 
 namespace herdsim::app {
 

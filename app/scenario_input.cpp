@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 
 namespace herdsim::app {
 
@@ -17,8 +17,9 @@ std::optional<LoadedScenario> loadScenarioOrReport(const std::string& file,
     return loaded;
   } catch (const sim::ScenarioError& e) {
     for (const sim::ScenarioIssue& issue : e.issues()) std::fprintf(stderr, "%s\n", issue.str().c_str());
-  } catch (const std::runtime_error& e) {
-    std::fprintf(stderr, "%s\n", locator.locateMessage(e.what()).str().c_str());
+  } catch (const sim::ProblemError& e) {
+    // Placement and map problems carry their key: locate them like the loader's own.
+    for (const sim::ScenarioIssue& issue : locator.locate(e.problems())) std::fprintf(stderr, "%s\n", issue.str().c_str());
   }
   return std::nullopt;
 }

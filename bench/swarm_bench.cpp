@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/world.hpp"
 
 namespace {

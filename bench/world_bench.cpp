@@ -12,7 +12,7 @@
 #include <cmath>
 #include <ctime>
 
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/world.hpp"
 
 namespace {

@@ -17,7 +17,7 @@ set(layers base flockid behaviors scenario sim render sweep study python app)
 # Third-party headers that belong to one layer only: Box2D to sim's sources, yaml-cpp to the
 # scenario loader (and the sweep spec, which reads YAML too).
 set(box2d_owners "sim/src")
-set(yaml_owners "scenario/src;sim/src;sweep/src;sweep/include")
+set(yaml_owners "scenario/src;sweep/src;sweep/include")
 
 set(problems "")
 foreach(layer IN LISTS layers)

@@ -1,12 +1,11 @@
-# sim: the Box2D world, sensors, scenario loading and the run loop. Only sim/src sees Box2D.
+# sim: the Box2D world, sensors and the run loop, on the scenario library's plain structs.
+# Only sim/src sees Box2D.
 # No MPI and no JSON library: summary.json goes through base's JSON writer.
 find_package(box2d CONFIG REQUIRED)
-find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 herdsim_add_library(sim
   SOURCES
     src/atomic_file.cpp
-    src/scenario_loader.cpp
     src/arena.cpp
     src/behaviour_dispatch.cpp
     src/bitmap_boxes.cpp
@@ -19,8 +18,8 @@ herdsim_add_library(sim
     src/world.cpp
     src/image_io.cpp
     src/npy.cpp
-  DEPS behaviors flockid base
-  PRIVATE_DEPS box2d::box2d yaml-cpp PNG::PNG
+  DEPS scenario behaviors flockid base
+  PRIVATE_DEPS box2d::box2d PNG::PNG
 )
 
 # Headless runs (`herdsim run`): the run loop, its outputs (metrics, summary, trajectory), progress.

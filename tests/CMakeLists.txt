@@ -1,5 +1,6 @@
 # One subfolder per library; each registers its GoogleTest executables with herdsim_add_test.
 add_subdirectory(base)
+add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(behaviors)
 add_subdirectory(flockid)

@@ -1,4 +1,6 @@
-// Static geometry: arena walls, obstacles from the scenario, and the bitmap floor plan.
+// Static geometry: arena walls, obstacles from the scenario, and the bitmap floor plan. The
+// scenario's validation has checked the shapes (sizes, convex polygons); what only Box2D and
+// the image file can tell is thrown as ProblemError at its key.
 
 #include <cmath>
 #include <filesystem>
@@ -6,6 +8,7 @@
 #include <string>
 
 #include "sim/bitmap_boxes.hpp"
+#include "scenario/validate.hpp"
 #include "sim/image_io.hpp"
 #include "world_impl.hpp"
 
@@ -17,29 +20,6 @@ constexpr float kWallThickness = 1.0f;  // m; thick walls so nothing tunnels thr
 
 std::string key(std::size_t index, const char* field) {
   return "world.obstacles[" + std::to_string(index) + "]" + field;
-}
-
-/// Message when `points` is not a strictly convex polygon with 3..8 vertices, else empty.
-std::string polygonProblem(const std::vector<Vec2>& points) {
-  const std::size_t n = points.size();
-  if (n < 3 || n > static_cast<std::size_t>(b2_maxPolygonVertices))
-    return "a polygon needs 3 to " + std::to_string(b2_maxPolygonVertices) + " points, got " +
-           std::to_string(n);
-  double area2 = 0.0;
-  int sign = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = points[i];
-    const Vec2& b = points[(i + 1) % n];
-    const Vec2& c = points[(i + 2) % n];
-    area2 += a.x * b.y - b.x * a.y;
-    const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-    const int s = cross > 1e-12 ? 1 : (cross < -1e-12 ? -1 : 0);
-    if (s == 0) return "points " + std::to_string(i) + ".." + std::to_string((i + 2) % n) + " are collinear or repeated";
-    if (sign != 0 && s != sign) return "the polygon is not convex (or its points are not in order)";
-    sign = s;
-  }
-  if (std::abs(area2) < 1e-6) return "the polygon has (almost) no area";
-  return {};
 }
 
 void addWalls(b2World& world, const WorldConfig& config) {
@@ -68,8 +48,6 @@ void addObstacles(b2World& world, const WorldConfig& config, std::vector<Snapsho
     snap.centre = o.centre;
     switch (o.type) {
       case ObstacleShape::Rectangle: {
-        if (!(o.size.x > 0 && o.size.y > 0))
-          throw std::runtime_error(key(i, ".size") + ": width and height must be positive");
         b2PolygonShape shape;
         shape.SetAsBox(static_cast<float>(o.size.x / 2), static_cast<float>(o.size.y / 2),
                        {static_cast<float>(o.centre.x), static_cast<float>(o.centre.y)},
@@ -81,7 +59,6 @@ void addObstacles(b2World& world, const WorldConfig& config, std::vector<Snapsho
         break;
       }
       case ObstacleShape::Circle: {
-        if (!(o.radius > 0)) throw std::runtime_error(key(i, ".radius") + ": must be positive");
         b2CircleShape shape;
         shape.m_p.Set(static_cast<float>(o.centre.x), static_cast<float>(o.centre.y));
         shape.m_radius = static_cast<float>(o.radius);
@@ -91,15 +68,13 @@ void addObstacles(b2World& world, const WorldConfig& config, std::vector<Snapsho
         break;
       }
       case ObstacleShape::Polygon: {
-        if (const std::string problem = polygonProblem(o.points); !problem.empty())
-          throw std::runtime_error(key(i, ".points") + ": " + problem);
         b2Vec2 vertices[b2_maxPolygonVertices];
         for (std::size_t k = 0; k < o.points.size(); ++k)
           vertices[k].Set(static_cast<float>(o.points[k].x), static_cast<float>(o.points[k].y));
         b2PolygonShape shape;
         shape.Set(vertices, static_cast<std::int32_t>(o.points.size()));
         if (shape.m_count != static_cast<std::int32_t>(o.points.size()))
-          throw std::runtime_error(key(i, ".points") + ": vertices too close together (Box2D merged them)");
+          throw ProblemError({Problem{key(i, ".points"), "vertices too close together (Box2D merged them)"}});
         body->CreateFixture(&shape, 0.0f);
         snap.shape = SnapshotObstacle::Shape::Polygon;
         snap.points = o.points;
@@ -127,7 +102,7 @@ void addMap(b2World& world, const Scenario& scenario, std::shared_ptr<const Snap
     // Transparent pixels are free floor.
     image = readGreyImage(path, ImageReadOptions{255});
   } catch (const std::exception& error) {
-    throw std::runtime_error("world.map.image: " + std::string(error.what()));
+    throw ProblemError({Problem{"world.map.image", error.what()}});
   }
   const std::vector<PixelBox> boxes =
       mergeDarkPixels(image.pixels, image.width, image.height, config.threshold);

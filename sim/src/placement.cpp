@@ -1,14 +1,17 @@
 // Start poses: shepherds first (their poses are given or fixed), then the sheep around them,
-// without overlaps, inside the arena and clear of every static fixture.
+// without overlaps, inside the arena and clear of every static fixture. The rules that need no
+// geometry (counts, regions, crowding) are the scenario's validation, run before this; what is
+// left are the problems only the obstacles can show, thrown as ProblemError at their key.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "scenario/placement.hpp"
+#include "scenario/validate.hpp"
 #include "world_impl.hpp"
 
 namespace sim {
@@ -16,7 +19,7 @@ namespace sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kClearance = 0.01;          // m, gap kept to obstacles, walls and robots
+constexpr double kClearance = kPlacementClearance;  // m, gap kept to obstacles, walls and robots
 constexpr std::uint64_t kPlacementStream = 0xB10C5EEDull << 20;  // far from robot streams
 constexpr int kTriesPerSheep = 2000;
 
@@ -84,6 +87,10 @@ std::string blockedBy(Vec2 p, double r, const Scenario& s, const StaticGeometry&
   return {};
 }
 
+[[noreturn]] void fail(std::string key, std::string message) {
+  throw ProblemError({Problem{std::move(key), std::move(message)}});
+}
+
 }  // namespace
 
 std::vector<behaviors::Pose> placeRobots(const Scenario& s, const StaticGeometry& statics) {
@@ -97,18 +104,18 @@ std::vector<behaviors::Pose> placeRobots(const Scenario& s, const StaticGeometry
   const int given = std::min<int>(shepherds, static_cast<int>(s.shepherds.start.size()));
   for (int i = 0; i < shepherds; ++i) {
     behaviors::Pose pose;
-    std::string where;
+    std::string key, what;
     if (i < given) {
       pose = s.shepherds.start[static_cast<std::size_t>(i)];
-      where = "shepherds.start[" + std::to_string(i) + "]";
+      key = "shepherds.start[" + std::to_string(i) + "]";
     } else {
       const int missing = shepherds - given, k = i - given;
       pose = {s.world.size.x * (k + 1) / (missing + 1), rh + 0.3, kPi / 2};
-      where = "shepherds.count: default start of shepherd " + std::to_string(i);
+      key = "shepherds.count";
+      what = "default start of shepherd " + std::to_string(i) + ": ";
     }
     if (const std::string why = blockedBy(pose.position(), rh, s, statics, placed, i); !why.empty())
-      throw std::runtime_error(where + ": position " + point(pose.position()) + " " + why +
-                               (i < given ? "" : " (give shepherds.start)"));
+      fail(key, what + "position " + point(pose.position()) + " " + why + (i < given ? "" : " (give shepherds.start)"));
     placed.add(pose.position(), rh);
     poses[static_cast<std::size_t>(sheep + i)] = pose;
   }
@@ -120,42 +127,25 @@ std::vector<behaviors::Pose> placeRobots(const Scenario& s, const StaticGeometry
   };
   switch (pc.type) {
     case PlacementType::List: {
-      if (static_cast<int>(pc.positions.size()) != sheep)
-        throw std::runtime_error("sheep.placement.positions: " + std::to_string(pc.positions.size()) +
-                                 " positions for sheep.count = " + std::to_string(sheep));
       for (int i = 0; i < sheep; ++i) {
         const Vec2 p = pc.positions[static_cast<std::size_t>(i)];
         if (const std::string why = blockedBy(p, rs, s, statics, placed, shepherds); !why.empty())
-          throw std::runtime_error("sheep.placement.positions[" + std::to_string(i) + "]: " + point(p) + " " + why);
+          fail("sheep.placement.positions[" + std::to_string(i) + "]", point(p) + " " + why);
         place(i, p);
       }
       break;
     }
     case PlacementType::Uniform: {
-      // Sheep centres stay inside the region and the arena.
-      const double lo_x = std::max(pc.min.x, 0.0) + rs + kClearance;
-      const double lo_y = std::max(pc.min.y, 0.0) + rs + kClearance;
-      const double hi_x = std::min(pc.max.x, s.world.size.x) - rs - kClearance;
-      const double hi_y = std::min(pc.max.y, s.world.size.y) - rs - kClearance;
-      const double area = std::max(0.0, hi_x - lo_x + 2 * rs) * std::max(0.0, hi_y - lo_y + 2 * rs);
-      // Random sequential placement jams near 55% cover; ask for no more than half.
-      const double cover = sheep * kPi * rs * rs;
-      const auto fits = static_cast<long long>(0.5 * area / (kPi * rs * rs));
-      auto tooMany = [&](const std::string& detail) {
-        return std::runtime_error("sheep.count: " + std::to_string(sheep) + " sheep of radius " +
-                                  std::to_string(rs) + " m do not fit in sheep.placement [" +
-                                  point(pc.min) + ", " + point(pc.max) + "] (" + detail +
-                                  "; at most about " + std::to_string(fits) + " fit)");
-      };
-      if (sheep > 0 && (hi_x < lo_x || hi_y < lo_y)) throw tooMany("the region is smaller than one sheep");
-      if (cover > 0.5 * area) throw tooMany("they would cover " + std::to_string(int(100 * cover / area)) + "% of it");
+      // Sheep centres stay inside the region and the arena; validation saw that they fit.
+      const UniformBox box = uniformBox(s);
       for (int i = 0; i < sheep; ++i) {
         int tries = 0;
         for (;; ++tries) {
           if (tries == kTriesPerSheep)
-            throw tooMany("no free spot for sheep " + std::to_string(i) + " after " +
-                          std::to_string(kTriesPerSheep) + " tries; obstacles or shepherds fill the rest");
-          const Vec2 p{rng.uniform(lo_x, hi_x), rng.uniform(lo_y, hi_y)};
+            fail("sheep.count", sheepDoNotFit(s, "no free spot for sheep " + std::to_string(i) + " after " +
+                                                     std::to_string(kTriesPerSheep) +
+                                                     " tries; obstacles or shepherds fill the rest"));
+          const Vec2 p{rng.uniform(box.lo_x, box.hi_x), rng.uniform(box.lo_y, box.hi_y)};
           if (blockedBy(p, rs, s, statics, placed, shepherds).empty()) {
             place(i, p);
             break;
@@ -165,11 +155,6 @@ std::vector<behaviors::Pose> placeRobots(const Scenario& s, const StaticGeometry
       break;
     }
     case PlacementType::Clusters: {
-      long long total = 0;
-      for (const ClusterConfig& c : pc.clusters) total += c.count;
-      if (total != sheep)
-        throw std::runtime_error("sheep.placement.clusters: counts add up to " + std::to_string(total) +
-                                 ", sheep.count is " + std::to_string(sheep));
       int index = 0;
       for (std::size_t k = 0; k < pc.clusters.size(); ++k) {
         const ClusterConfig& c = pc.clusters[k];
@@ -181,9 +166,9 @@ std::vector<behaviors::Pose> placeRobots(const Scenario& s, const StaticGeometry
             if (misses > 0 && spread < rs) spread = rs;
             if (misses > 0 && misses % 200 == 0) spread *= 1.1;
             if (misses == 50 * 200)
-              throw std::runtime_error("sheep.placement.clusters[" + std::to_string(k) + "]: no free spot for sheep " +
-                                       std::to_string(index) + " near " + point(c.centre) +
-                                       " (arena, obstacles or other sheep fill it)");
+              fail("sheep.placement.clusters[" + std::to_string(k) + "]",
+                   "no free spot for sheep " + std::to_string(index) + " near " + point(c.centre) +
+                       " (arena, obstacles or other sheep fill it)");
             const Vec2 p{rng.normal(c.centre.x, spread), rng.normal(c.centre.y, spread)};
             if (blockedBy(p, rs, s, statics, placed, shepherds).empty()) {
               place(index, p);

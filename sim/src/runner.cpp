@@ -9,16 +9,15 @@
 #include <csignal>
 #include <chrono>
 #include <cstring>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
+#include "base/hash.hpp"
 #include "base/json_writer.hpp"
 #include "base/number_text.hpp"
 #include "flockid/metrics.hpp"
 #include "sim/atomic_file.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/trajectory.hpp"
 
 namespace sim {
@@ -214,16 +213,9 @@ std::string metricsHeader(int shepherds) {
 
 Runner::Runner(World& world, RunOptions options) : world_(world), options_(std::move(options)) {
   scenario_yaml_ = dumpScenario(world_.scenario());
-  scenario_hash_ = fnv1a64(scenario_yaml_);
+  scenario_hash_ = base::fnv1a64(scenario_yaml_);
   const std::string& source = world_.scenario().source_path;
-  if (!source.empty()) {
-    std::ifstream in(source, std::ios::binary);
-    if (in) {
-      std::stringstream text;
-      text << in.rdbuf();
-      file_hash_ = fnv1a64(text.str());
-    }
-  }
+  if (!source.empty()) file_hash_ = base::fnv1a64File(source);
 }
 
 Runner::~Runner() = default;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "flockid/truth.hpp"
+#include "scenario/validate.hpp"
 #include "world_impl.hpp"
 
 namespace sim {
@@ -31,6 +32,8 @@ constexpr std::uint64_t behaviorStream(std::size_t robot) { return 2 * static_ca
 }  // namespace
 
 World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
+  // The same rules as the loader's, for scenarios built in code.
+  requireValid(scenario);
   Impl& w = *impl_;
   w.scenario = scenario;
   const Scenario& s = w.scenario;

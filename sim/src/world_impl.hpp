@@ -144,7 +144,8 @@ void linkQuietBox2dTimer();
 flockid::PointLabelConfig labelConfig(const Scenario& scenario);
 
 /// Builds walls, obstacles and the bitmap map into `world`; fills the snapshot parts.
-/// Throws std::runtime_error naming the key on a bad obstacle or unreadable map.
+/// Throws ProblemError (scenario/validate.hpp) at the key of an obstacle Box2D cannot build or
+/// of an unreadable map.
 void buildArena(b2World& world, const Scenario& scenario,
                 std::vector<SnapshotObstacle>& obstacles, std::shared_ptr<const SnapshotMap>& map);
 
@@ -154,7 +155,8 @@ behaviors::OccupancyGrid plannerGrid(const StaticGeometry& statics, const Scenar
                                      double robot_radius);
 
 /// Start poses of the sheep then the shepherds, per sheep.placement and shepherds.start.
-/// Throws std::runtime_error naming the key when they cannot be placed.
+/// Throws ProblemError at the key that cannot be placed (a start pose in an obstacle, no free
+/// spot left).
 std::vector<behaviors::Pose> placeRobots(const Scenario& scenario, const StaticGeometry& statics);
 
 }  // namespace sim

@@ -14,7 +14,8 @@
 
 #include "base/number_text.hpp"
 #include "base/signals.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
+#include "scenario/schema.hpp"
 #include "sweep/mpi.hpp"
 #include "sweep/processes.hpp"
 #include "sweep/results.hpp"

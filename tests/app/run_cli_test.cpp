@@ -11,7 +11,7 @@
 #include "base/hash.hpp"
 #include "cli_support.hpp"
 #include "sim/runner.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/trajectory.hpp"
 #include "../support/files.hpp"
 

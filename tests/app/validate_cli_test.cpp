@@ -2,7 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
+#include "scenario/schema.hpp"
 
 namespace {
 

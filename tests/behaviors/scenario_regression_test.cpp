@@ -19,7 +19,7 @@
 
 #include <unistd.h>
 
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/trajectory.hpp"
 
 namespace {

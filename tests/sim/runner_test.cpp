@@ -16,7 +16,7 @@
 #include "base/hash.hpp"
 #include "flockid/metrics.hpp"
 #include "flockid/truth.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/trajectory.hpp"
 #include "../support/files.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/world.hpp"
 
 namespace {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/world.hpp"
 
 namespace sim::testing {

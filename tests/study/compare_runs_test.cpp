@@ -17,7 +17,7 @@
 #include "flockid/timed_label.hpp"
 #include "flockid/truth.hpp"
 #include "sim/runner.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "study/statistics.hpp"
 #include "../support/files.hpp"
 

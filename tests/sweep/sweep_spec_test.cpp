@@ -11,7 +11,8 @@
 #include <set>
 #include <string>
 
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
+#include "scenario/schema.hpp"
 
 namespace {
 

@@ -48,7 +48,8 @@
 #include "behaviors/shepherd_mode.hpp"
 #include "flockid/point_labeller.hpp"
 #include "flockid/types.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
+#include "scenario/validate.hpp"
 #include "sim/snapshot.hpp"
 
 namespace sim {
@@ -110,13 +111,13 @@ using CommandHook = std::function<void(std::span<behaviors::DriveCommand> comman
 /// The simulated world of one scenario.
 class World {
  public:
-  /// Builds the world from a validated scenario: walls, obstacles, bitmap map, then the
-  /// robots (sheep, then shepherds). Sheep are placed per sheep.placement without overlaps,
-  /// inside the arena and never touching an obstacle or a shepherd; a cluster too tight for
-  /// its count grows its spread until it fits. Throws std::runtime_error naming the key
-  /// (e.g. "sheep.count: ...", "shepherds.start[1]: ...") when the robots cannot be placed
-  /// or the map image cannot be read. Asserts on programmer errors (e.g. a non-integer
-  /// physics_hz / control_hz ratio, which the loader rejects).
+  /// Builds the world from a scenario: validates it (scenario/validate.hpp, the loader's
+  /// rules), then walls, obstacles, bitmap map, then the robots (sheep, then shepherds).
+  /// Sheep are placed per sheep.placement without overlaps, inside the arena and never
+  /// touching an obstacle or a shepherd; a cluster too tight for its count grows its spread
+  /// until it fits. Throws ProblemError, each problem at its key ("sheep.count",
+  /// "shepherds.start[1]"), when the scenario breaks a rule, the robots cannot be placed or
+  /// the map image cannot be read; what() reads "key: message".
   explicit World(const Scenario& scenario);
   ~World();
   World(const World&) = delete;

@@ -24,7 +24,7 @@
 
 #include "flockid/metrics.hpp"
 #include "flockid/point_labeller.hpp"
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/world.hpp"
 #include "study/standalone_experiment.hpp"
 #include "study/statistics.hpp"

@@ -44,7 +44,7 @@ class SpecError : public base::IssueError {
 };
 
 /// One key of the scenario schema as the sweep loader needs it: the vocabulary of
-/// sim::SchemaEntry (sim/scenario_loader.hpp), so the loader's schema can be passed straight in.
+/// sim::SchemaEntry (scenario/schema.hpp), so the loader's schema can be passed straight in.
 struct Key {
   std::string path;  ///< e.g. "sheep.count"; list elements as "world.obstacles[].type"
   std::string type;  ///< "number", "integer", "bool", "string", "[x, y]", "[x, y, theta]",

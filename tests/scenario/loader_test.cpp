@@ -1,4 +1,7 @@
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
+
+#include "base/hash.hpp"
+#include "scenario/schema.hpp"
 #include "sim/world.hpp"
 
 #include <gtest/gtest.h>
@@ -355,13 +358,7 @@ run: {seed: 99, time_limit: 0.1}
   EXPECT_EQ(b.sheep.placement.clusters[1].count, 7);
   EXPECT_EQ(b.shepherds.view, sim::ViewSharing::Shared);
   // A change anywhere changes the dump and so the hash.
-  EXPECT_NE(sim::fnv1a64(sim::dumpScenario(load(yaml, {"run.seed=100"}))), sim::fnv1a64(dumped));
-}
-
-TEST(ScenarioDump, Fnv1aMatchesPublishedVectors) {
-  EXPECT_EQ(sim::fnv1a64(""), 0xcbf29ce484222325ull);
-  EXPECT_EQ(sim::fnv1a64("a"), 0xaf63dc4c8601ec8cull);
-  EXPECT_EQ(sim::fnv1a64("foobar"), 0x85944171f73967e8ull);
+  EXPECT_NE(base::fnv1a64(sim::dumpScenario(load(yaml, {"run.seed=100"}))), base::fnv1a64(dumped));
 }
 
 TEST(ScenarioSchema, PathsAreUniqueAndIncludeTheDocumentedKeys) {
@@ -404,19 +401,15 @@ TEST(ScenarioLocator, LocatesWorldErrorsAtTheirKey) {
   sim::ScenarioLocator locator;
   const std::string yaml = "sheep:\n  count: 5000\nshepherds:\n  start: [[1, 1, 0]]\n";
   sim::loadScenarioFromString(yaml, "t.yaml", ".", {}, &locator);
-  EXPECT_EQ(locator.locateMessage("sheep.count: 5000 sheep do not fit").str(),
-            "t.yaml:2:10: sheep.count: 5000 sheep do not fit");
-  EXPECT_EQ(locator.locateMessage("shepherds.start[0]: inside an obstacle").str(),
-            "t.yaml:4:11: shepherds.start[0]: inside an obstacle");
-  EXPECT_EQ(locator.locateMessage("sheep.placement.min: bad").str(), "t.yaml:1:1: sheep.placement.min: bad");
-  EXPECT_EQ(locator.locateMessage("cannot read map").str(), "t.yaml: cannot read map");
-}
-
-TEST(DidYouMean, PicksTheClosePlausibleCandidate) {
-  const std::vector<std::string> keys = {"count", "placement", "robot", "ranger"};
-  EXPECT_EQ(sim::didYouMean("cuont", keys), "count");
-  EXPECT_EQ(sim::didYouMean("rangr", keys), "ranger");
-  EXPECT_EQ(sim::didYouMean("xyzzy", keys), "");
+  const auto located = locator.locate(std::vector<sim::Problem>{{"sheep.count", "5000 sheep do not fit"},
+                                                                {"shepherds.start[0]", "inside an obstacle"},
+                                                                {"sheep.placement.min", "bad"},
+                                                                {"", "cannot read map"}});
+  ASSERT_EQ(located.size(), 4u);
+  EXPECT_EQ(located[0].str(), "t.yaml:2:10: sheep.count: 5000 sheep do not fit");
+  EXPECT_EQ(located[1].str(), "t.yaml:4:11: shepherds.start[0]: inside an obstacle");
+  EXPECT_EQ(located[2].str(), "t.yaml:1:1: sheep.placement.min: bad");
+  EXPECT_EQ(located[3].str(), "t.yaml: cannot read map");
 }
 
 }  // namespace
