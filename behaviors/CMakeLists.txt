@@ -2,6 +2,7 @@
 herdsim_add_library(behaviors
   SOURCES
     src/avoidance.cpp
+    src/builtin_behaviors.cpp
     src/drive.cpp
     src/flock_identifier.cpp
     src/flock_tracker.cpp
@@ -9,6 +10,7 @@ herdsim_add_library(behaviors
     src/go_to.cpp
     src/occupancy_grid.cpp
     src/path_planner.cpp
+    src/registry.cpp
     src/strombom_sheep.cpp
     src/shepherd_team.cpp
     src/strombom_shepherd.cpp

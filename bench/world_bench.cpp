@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <string>
 
 #include "scenario/scenario.hpp"
 #include "sim/world.hpp"
@@ -23,7 +24,7 @@ double cpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-sim::Scenario benchScenario(int robots, behaviors::SheepBehavior behavior) {
+sim::Scenario benchScenario(int robots, const std::string& behavior) {
   sim::Scenario s;
   s.name = "bench";
   const double side = std::sqrt(robots / 0.25);
@@ -31,7 +32,7 @@ sim::Scenario benchScenario(int robots, behaviors::SheepBehavior behavior) {
   s.world.physics_hz = 60.0;
   s.world.control_hz = 10.0;
   s.sheep.count = robots - 1;
-  s.sheep.behavior = behavior;
+  s.sheep.behavior = {behavior};
   s.sheep.placement.type = sim::PlacementType::Uniform;
   s.sheep.placement.min = {0.0, 0.0};
   s.sheep.placement.max = {side, side};
@@ -39,14 +40,14 @@ sim::Scenario benchScenario(int robots, behaviors::SheepBehavior behavior) {
   s.sheep.ranger.max_range = 2.0;
   s.shepherds.count = 1;
   s.shepherds.start = {{side / 2, side / 2, 0.0}};
-  s.shepherds.behavior = behaviors::ShepherdBehavior::Goto;
+  s.shepherds.behavior = {"goto"};
   s.shepherds.vision_radius = 10.0;
   s.goal.centre = {side - 5.0, side - 5.0};
   s.run.time_limit = 1e9;
   return s;
 }
 
-void tick(benchmark::State& state, behaviors::SheepBehavior behavior) {
+void tick(benchmark::State& state, const std::string& behavior) {
   const int robots = static_cast<int>(state.range(0));
   sim::World world(benchScenario(robots, behavior));
   for (int i = 0; i < 20; ++i) world.controlTick();  // robots moving, buffers grown
@@ -72,8 +73,8 @@ void tick(benchmark::State& state, behaviors::SheepBehavior behavior) {
   state.counters["physics_us"] = Counter(physics / n);
 }
 
-void BM_WorldWander(benchmark::State& state) { tick(state, behaviors::SheepBehavior::Wander); }
-void BM_WorldStrombom(benchmark::State& state) { tick(state, behaviors::SheepBehavior::Strombom); }
+void BM_WorldWander(benchmark::State& state) { tick(state, "wander"); }
+void BM_WorldStrombom(benchmark::State& state) { tick(state, "strombom"); }
 
 BENCHMARK(BM_WorldWander)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 BENCHMARK(BM_WorldStrombom)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);

@@ -27,6 +27,23 @@ namespace detail {
 template <class T>
 concept EnumWithChoices = std::is_enum_v<T> && requires(T e) { choices(e); };
 
+/// A name from a registry (a behaviour): `T::names()` lists the accepted values.
+template <class T>
+concept NamedChoice = requires(const T& t) {
+  { T::names() } -> std::same_as<std::vector<std::string>>;
+  { t.name } -> std::convertible_to<std::string>;
+};
+
+/// "a | b | c": the accepted names.
+inline std::string nameList(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) {
+    if (!out.empty()) out += " | ";
+    out += n;
+  }
+  return out;
+}
+
 /// A visitor that does nothing; used only to detect describe() members.
 struct ProbeVisitor {
   template <class T> void field(std::string_view, T&, std::string_view, std::string_view, Limits = {}) {}
@@ -88,6 +105,7 @@ std::string formatValue(const T& value) {
   else if constexpr (std::same_as<T, Vec2>) return formatTuple({value.x, value.y});
   else if constexpr (std::same_as<T, Pose>) return formatTuple({value.x, value.y, value.theta});
   else if constexpr (EnumWithChoices<T>) return std::string(choiceName(value));
+  else if constexpr (NamedChoice<T>) return value.name;
   else static_assert(sizeof(T) == 0, "unsupported field type in describe()");
 }
 
@@ -101,8 +119,13 @@ std::string typeName() {
   else if constexpr (std::same_as<T, Vec2>) return "[x, y]";
   else if constexpr (std::same_as<T, Pose>) return "[x, y, theta]";
   else if constexpr (EnumWithChoices<T>) return choiceList(T{});
+  else if constexpr (NamedChoice<T>) return nameList(T::names());
   else static_assert(sizeof(T) == 0, "unsupported field type in describe()");
 }
+
+/// "unknown value 'x'; expected one of a | b" and a suggestion when one is close: the message
+/// of a name that is not among `names`.
+std::string unknownName(const std::string& text, const std::vector<std::string>& names);
 
 /// Which keys of an obstacle apply to its shape (the others must not be written).
 inline bool obstacleKeyApplies(ObstacleShape shape, std::string_view key) {

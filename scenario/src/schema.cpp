@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "behaviors/registry.hpp"
 #include "field_kinds.hpp"
 #include "rules.hpp"
 #include "scenario/validate.hpp"
@@ -140,6 +141,23 @@ std::string schemaMarkdown() {
     md += "| `" + e.path + "` | " + escape(e.type) + " | " + cell(e.unit, false) + " | " + cell(e.default_value, true) +
           " | " + cell(e.range, false) + " | " + escape(e.doc) + " |\n";
   }
+
+  // The behaviour registry: what `sheep.behavior` and `shepherds.behavior` may name.
+  md +=
+      "\n## Behaviours\n\n"
+      "`sheep.behavior` and `shepherds.behavior` name a registered behaviour (`behaviors/registry.hpp`;\n"
+      "docs/architecture.md, \"Adding a behaviour\"). A behaviour with parameters of its own reads them\n"
+      "from `sheep.behavior_params.<name>` (`shepherds.behavior_params.<name>`); the built-in ones use\n"
+      "`sheep.model` and `shepherds.params`.\n\n"
+      "| robot | behavior | description | own parameters |\n|---|---|---|---|\n";
+  const auto row = [&](std::string_view robot, const auto& info) {
+    std::string params;
+    for (const behaviors::ParamSpec& p : info.params) params += (params.empty() ? "`" : ", `") + p.key + "`";
+    md += "| " + std::string(robot) + " | `" + info.name + "` | " + escape(info.description) + " | " +
+          (params.empty() ? std::string("none") : params) + " |\n";
+  };
+  for (const behaviors::SheepBehaviorInfo* info : behaviors::sheepBehaviors()) row("sheep", *info);
+  for (const behaviors::ShepherdBehaviorInfo* info : behaviors::shepherdBehaviors()) row("shepherd", *info);
   return md;
 }
 

@@ -115,6 +115,10 @@ class ValidateVisitor {
       number(path + "[0]", member.x, limits);
       number(path + "[1]", member.y, limits);
       number(path + "[2]", member.theta, limits);
+    } else if constexpr (NamedChoice<T>) {
+      const std::vector<std::string> names = T::names();
+      if (!rules_.failed({path}) && std::find(names.begin(), names.end(), member.name) == names.end())
+        rules_.error(path, "unknown value '" + member.name + "'; expected one of " + nameList(names));
     }
   }
 

@@ -222,10 +222,16 @@ class LoadVisitor {
       }
       names.emplace_back(c.name);
     }
-    std::string message = "unknown value '" + text + "'; expected one of " + choiceList(E{});
-    const std::string suggestion = suggest(text, names);
-    if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
-    diag_.error(path, std::move(message));
+    diag_.error(path, unknownName(text, names));
+  }
+
+  template <NamedChoice N>
+  void read(const YAML::Node& node, const std::string& path, N& out, const Limits&) {
+    const std::vector<std::string> names = N::names();
+    if (!scalar(node, path, "one of " + nameList(names))) return;
+    const std::string& text = node.Scalar();
+    if (std::find(names.begin(), names.end(), text) != names.end()) out.name = text;
+    else diag_.error(path, unknownName(text, names));
   }
 
   // Fixed-length numeric sequences: Vec2 as [x, y], Pose as [x, y, theta].
@@ -264,6 +270,13 @@ class LoadVisitor {
 };
 
 }  // namespace
+
+std::string unknownName(const std::string& text, const std::vector<std::string>& names) {
+  std::string message = "unknown value '" + text + "'; expected one of " + nameList(names);
+  const std::string suggestion = suggest(text, names);
+  if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
+  return message;
+}
 
 void readScenario(const YAML::Node& root, Scenario& scenario, Diagnostics& diag) {
   LoadVisitor visitor(root, "", diag);

@@ -1,11 +1,7 @@
-// The behaviours phase: one dispatch point per robot kind, from the scenario's behaviour
-// choice to the behaviors library's controllers, which see only plain observations.
+// The behaviours phase: the observations of every robot, handed to the controllers the
+// World built from the behaviour registry (behaviors/registry.hpp). Controllers see only
+// plain observations.
 
-#include "behaviors/go_to.hpp"
-#include "behaviors/shepherd_team.hpp"
-#include "behaviors/strombom_sheep.hpp"
-#include "behaviors/strombom_shepherd.hpp"
-#include "behaviors/wander.hpp"
 #include "world_impl.hpp"
 
 namespace sim {
@@ -36,14 +32,7 @@ void World::Impl::behave() {
     obs.drive = robot.limits;
     obs.wheels = robot.wheels;
     obs.body_radius = robot.radius;
-    switch (scenario.sheep.behavior) {
-      case behaviors::SheepBehavior::Wander:
-        commands[i] = behaviors::wanderStep(obs, scenario.sheep.model, robot.behavior_rng);
-        break;
-      case behaviors::SheepBehavior::Strombom:
-        commands[i] = behaviors::strombomSheepStep(obs, scenario.sheep.model, sheep_states[i], robot.behavior_rng);
-        break;
-    }
+    commands[i] = sheep_controller->step(i, obs, robot.behavior_rng);
   }
   shepherd_observations.resize(H);
   for (std::size_t h = 0; h < H; ++h) {
@@ -64,34 +53,15 @@ void World::Impl::behave() {
     obs.arena = scenario.world.size;
     obs.obstacles = &planner_grid;
   }
-  const behaviors::ShepherdParams& params = scenario.shepherds.params;
-  switch (scenario.shepherds.behavior) {
-    case behaviors::ShepherdBehavior::Goto:
-      for (std::size_t h = 0; h < H; ++h) {
-        behaviors::DriveCommand& c = commands[S + h];
-        c = behaviors::gotoStep(shepherd_observations[h], params);
-        modes[h] = c.stopped() ? behaviors::ShepherdMode::Idle : behaviors::ShepherdMode::Travelling;
-      }
-      break;
-    case behaviors::ShepherdBehavior::Strombom:
-      for (std::size_t h = 0; h < H; ++h)
-        commands[S + h] = behaviors::strombomShepherdStep(shepherd_observations[h], params, scenario.sheep.model,
-                                                          robots[S + h].behavior_rng, &modes[h]);
-      break;
-    case behaviors::ShepherdBehavior::Herd: {
-      // Each shepherd works from its own view's tracked flocks (the one shared view's when
-      // shared); the team coordinates all shepherds within the tick.
-      shepherd_flocks.resize(H);
-      const auto& views = identification.views;
-      for (std::size_t h = 0; h < H; ++h) {
-        shepherd_flocks[h] = views.empty() ? std::span<const behaviors::TrackedFlock>{}
-                                           : std::span<const behaviors::TrackedFlock>(views[views.size() == 1 ? 0 : h].flocks);
-      }
-      team.step(shepherd_observations, shepherd_flocks, params, std::span(commands).subspan(S, H));
-      for (std::size_t h = 0; h < H; ++h) modes[h] = team.report(static_cast<int>(h)).mode;
-      break;
-    }
+  // Each shepherd's view's tracked flocks (the one shared view's when shared).
+  shepherd_flocks.resize(H);
+  const auto& views = identification.views;
+  for (std::size_t h = 0; h < H; ++h) {
+    shepherd_flocks[h] = views.empty() ? std::span<const behaviors::TrackedFlock>{}
+                                       : std::span<const behaviors::TrackedFlock>(views[views.size() == 1 ? 0 : h].flocks);
   }
+  const behaviors::ShepherdTick input{shepherd_observations, shepherd_flocks, shepherd_rngs};
+  shepherd_controller->step(input, std::span(commands).subspan(S, H), modes);
 }
 
 }  // namespace sim

@@ -50,11 +50,12 @@ void World::Impl::sense() {
   shepherd_hash.build(shepherd_positions, std::max(detection, 1.0));
 
   // Neighbours: the n_nearest nearest sheep, and every sheep within the repulsion radius
-  // when that holds more; shepherds within the detection radius. Only the Strömbom model
-  // uses them; wandering sheep get empty lists. Sheep [begin, end) into `neighbours` and
+  // when that holds more; shepherds within the detection radius. Only behaviours that sense
+  // neighbours (registry: senses_neighbours, e.g. the Strömbom model) get them; others get
+  // empty lists. Sheep [begin, end) into `neighbours` and
   // `shepherds`, one list each, in order.
   const int k = model.n_nearest;
-  const bool with_neighbours = scenario.sheep.behavior == behaviors::SheepBehavior::Strombom;
+  const bool with_neighbours = sheep_behavior->senses_neighbours;
   const auto sheepBlock = [&](std::size_t begin, std::size_t end, SeenLists& neighbours, SeenLists& shepherds,
                               std::vector<HashHit>& found) {
     for (std::size_t i = begin; i < end; ++i) {

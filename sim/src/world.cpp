@@ -88,9 +88,16 @@ World::World(const Scenario& scenario) : impl_(std::make_unique<Impl>()) {
   }
   w.ranges.assign(w.range_offsets.back(), 0.0);
   w.commands.assign(total, {});
-  w.sheep_states.assign(static_cast<std::size_t>(w.sheep_count), {});
   w.modes.assign(static_cast<std::size_t>(w.shepherd_count), behaviors::ShepherdMode::Idle);
-  w.team = behaviors::ShepherdTeam(w.shepherd_count);
+  // The controllers, from the behaviour registry (validation saw that both names exist).
+  const auto S = static_cast<std::size_t>(w.sheep_count), H = static_cast<std::size_t>(w.shepherd_count);
+  w.sheep_behavior = behaviors::findSheepBehavior(s.sheep.behavior.name);
+  const behaviors::ShepherdBehaviorInfo* shepherd_behavior = behaviors::findShepherdBehavior(s.shepherds.behavior.name);
+  assert(w.sheep_behavior != nullptr && shepherd_behavior != nullptr && "validation checks behaviour names");
+  w.sheep_controller = w.sheep_behavior->make({s.sheep.model, s.sheep.behavior_params.of(s.sheep.behavior.name), S});
+  w.shepherd_controller = shepherd_behavior->make(
+      {s.shepherds.params, s.sheep.model, s.shepherds.behavior_params.of(s.shepherds.behavior.name), H});
+  for (std::size_t h = 0; h < H; ++h) w.shepherd_rngs.push_back(&w.robots[S + h].behavior_rng);
   w.shepherd_path.assign(static_cast<std::size_t>(w.shepherd_count), 0.0);
   for (int h = 0; h < w.shepherd_count; ++h) {
     const b2Vec2 p = w.robots[static_cast<std::size_t>(w.sheep_count + h)].body->GetPosition();
@@ -339,13 +346,13 @@ Snapshot World::snapshot(bool with_actual) const {
     snap.shepherds[h].radius = w.robots[S + h].radius;
     snap.shepherds[h].vision_radius = s.shepherds.vision_radius;
     snap.shepherds[h].mode = std::string(behaviors::modeName(w.modes[h]));
-    if (s.shepherds.behavior == behaviors::ShepherdBehavior::Herd && w.tick > 0) {
-      const behaviors::ShepherdReport& report = w.team.report(static_cast<int>(h));
-      snap.shepherds[h].target_flock = report.flock;
-      if (report.mode != behaviors::ShepherdMode::Idle) {
+    const behaviors::ShepherdReport* report = w.tick > 0 ? w.shepherd_controller->report(static_cast<int>(h)) : nullptr;
+    if (report != nullptr) {
+      snap.shepherds[h].target_flock = report->flock;
+      if (report->mode != behaviors::ShepherdMode::Idle) {
         const auto index = static_cast<std::int32_t>(h);
-        snap.markers.push_back({SnapshotMarker::Kind::LineUpTarget, report.target, index});
-        snap.markers.push_back({SnapshotMarker::Kind::SteeringPoint, report.aim, index});
+        snap.markers.push_back({SnapshotMarker::Kind::LineUpTarget, report->target, index});
+        snap.markers.push_back({SnapshotMarker::Kind::SteeringPoint, report->aim, index});
       }
     }
   }

@@ -11,9 +11,8 @@
 #include "behaviors/flock_identifier.hpp"
 #include "behaviors/observation.hpp"
 #include "behaviors/occupancy_grid.hpp"
+#include "behaviors/registry.hpp"
 #include "behaviors/shepherd_mode.hpp"
-#include "behaviors/shepherd_team.hpp"
-#include "behaviors/strombom_sheep.hpp"
 #include "behaviors/wheels.hpp"
 #include "flockid/point_labeller.hpp"
 #include "sim/snapshot.hpp"
@@ -114,9 +113,11 @@ struct World::Impl {
   // Behaviours and apply phases.
   std::vector<behaviors::DriveCommand> commands;
   CommandHook hook;
-  std::vector<behaviors::StrombomSheepState> sheep_states;  // per sheep (strombom)
+  const behaviors::SheepBehaviorInfo* sheep_behavior = nullptr;  // registry entry of sheep.behavior
+  std::unique_ptr<behaviors::SheepController> sheep_controller;
+  std::unique_ptr<behaviors::ShepherdController> shepherd_controller;
+  std::vector<base::Rng*> shepherd_rngs;                    // per shepherd: its behaviour stream
   std::vector<behaviors::ShepherdMode> modes;               // per shepherd
-  behaviors::ShepherdTeam team;                             // herd
   std::vector<behaviors::ShepherdObservation> shepherd_observations;
   std::vector<std::span<const behaviors::TrackedFlock>> shepherd_flocks;
 

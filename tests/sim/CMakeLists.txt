@@ -16,3 +16,5 @@ add_executable(make_floorplan ${PROJECT_SOURCE_DIR}/tools/make_floorplan.cpp)
 target_link_libraries(make_floorplan PRIVATE PNG::PNG herdsim_warnings)
 herdsim_add_test(test_floorplan SOURCES floorplan_test.cpp DEPS sim)
 target_include_directories(test_floorplan PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+# Its own executable: registering a behaviour changes the schema the other tests compare.
+herdsim_add_test(test_behavior_registry SOURCES behavior_registry_test.cpp DEPS sim)

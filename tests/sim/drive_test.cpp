@@ -223,7 +223,7 @@ TEST(Holonomic, StrombomSheepStepOneModelUnitPerTick) {
   // long, whatever direction the noise picks, and the heading is the step's direction.
   Scenario s = testing::smallArena({{10.0, 10.0}});
   s.world.walls = false;
-  s.sheep.behavior = behaviors::SheepBehavior::Strombom;
+  s.sheep.behavior = {"strombom"};
   s.sheep.robot.kinematics = behaviors::Kinematics::Holonomic;
   s.sheep.robot.max_wheel_speed = 5.0;
   s.sheep.model.p_graze = 1.0;

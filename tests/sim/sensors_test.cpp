@@ -214,7 +214,7 @@ TEST(Neighbours, NearestSheepAndRepulsionRadiusMatchBruteForce) {
     if (free) at.push_back(p);
   }
   Scenario s = testing::smallArena(at);
-  s.sheep.behavior = behaviors::SheepBehavior::Strombom;  // the model that needs neighbours
+  s.sheep.behavior = {"strombom"};  // the model that needs neighbours
   s.sheep.model.n_nearest = 4;
   s.sheep.model.ra = 6.0;  // 1.5 m at scale 0.25: often more than 4 within it
   World world(s);

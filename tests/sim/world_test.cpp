@@ -287,19 +287,19 @@ TEST(Identify, IndividualAndSharedViews) {
 
 /// A square arena of side `side` with every source of randomness on: `sheep` sheep spread
 /// uniformly, rangers with noise, noisy vision, and a box in the middle for the rangers.
-Scenario everyNoise(double side, int sheep, int shepherds, behaviors::SheepBehavior sheep_behavior,
-                    behaviors::ShepherdBehavior shepherd_behavior) {
+Scenario everyNoise(double side, int sheep, int shepherds, const std::string& sheep_behavior,
+                    const std::string& shepherd_behavior) {
   Scenario s = testing::smallArena({});
   s.world.size = {side, side};
   s.sheep.count = sheep;
   s.sheep.placement.type = PlacementType::Uniform;
   s.sheep.placement.min = {1.0, 1.0};
   s.sheep.placement.max = {side - 1.0, side - 1.0};
-  s.sheep.behavior = sheep_behavior;
+  s.sheep.behavior = {sheep_behavior};
   s.sheep.ranger.rays = 8;
   s.sheep.ranger.noise = 0.02;
   s.shepherds.count = shepherds;
-  s.shepherds.behavior = shepherd_behavior;
+  s.shepherds.behavior = {shepherd_behavior};
   s.shepherds.vision_noise = 0.05;
   s.shepherds.ranger.rays = 8;
   ObstacleConfig box;
@@ -310,8 +310,8 @@ Scenario everyNoise(double side, int sheep, int shepherds, behaviors::SheepBehav
 }
 
 /// Hash after `ticks` ticks of a scenario with every source of randomness on.
-std::vector<std::uint64_t> hashes(std::uint64_t seed, int ticks, behaviors::SheepBehavior sheep,
-                                  behaviors::ShepherdBehavior shepherds) {
+std::vector<std::uint64_t> hashes(std::uint64_t seed, int ticks, const std::string& sheep,
+                                  const std::string& shepherds) {
   Scenario s = everyNoise(20.0, 80, 2, sheep, shepherds);
   s.run.seed = seed;
   World world(s);
@@ -324,10 +324,7 @@ std::vector<std::uint64_t> hashes(std::uint64_t seed, int ticks, behaviors::Shee
 }
 
 TEST(Determinism, SameSeedSameStatesDifferentSeedDifferentStates) {
-  using behaviors::SheepBehavior, behaviors::ShepherdBehavior;
-  const std::pair<SheepBehavior, ShepherdBehavior> cases[] = {{SheepBehavior::Wander, ShepherdBehavior::Goto},
-                                                              {SheepBehavior::Strombom, ShepherdBehavior::Strombom},
-                                                              {SheepBehavior::Strombom, ShepherdBehavior::Herd}};
+  const std::pair<std::string, std::string> cases[] = {{"wander", "goto"}, {"strombom", "strombom"}, {"strombom", "herd"}};
   for (const auto& [sheep, shepherds] : cases) {
     const auto a = hashes(42, 60, sheep, shepherds), b = hashes(42, 60, sheep, shepherds);
     const auto c = hashes(43, 60, sheep, shepherds);
@@ -341,7 +338,7 @@ TEST(Determinism, SameSeedSameStatesDifferentSeedDifferentStates) {
 // neighbour and shepherd lists, the same (noisy) ranger readings, the same trajectory.
 TEST(Determinism, SenseThreadsDoNotChangeResults) {
   // 400 sheep: above the size at which the sense phase splits.
-  const Scenario s = everyNoise(30.0, 400, 3, behaviors::SheepBehavior::Strombom, behaviors::ShepherdBehavior::Herd);
+  const Scenario s = everyNoise(30.0, 400, 3, "strombom", "herd");
   const auto same = [](std::span<const behaviors::Seen> a, std::span<const behaviors::Seen> b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)

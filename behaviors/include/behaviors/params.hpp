@@ -2,7 +2,8 @@
 // Parameters of the sheep and shepherd behaviours, as they appear in scenario files
 // (`sheep.model.*`, `shepherds.params.*`). Defaults documented per field.
 //
-// Owned by the behaviours library; the scenario loader reads them through describe().
+// Owned by the behaviours library; the scenario loader reads them through describe(). Which
+// controller a robot runs is a name from the behaviour registry (registry.hpp).
 //
 // Units. The Strömbom sheep model (and the `strombom` shepherd) is written in the model's
 // own units: lengths in model units, speeds in model units per control tick. One scale
@@ -29,19 +30,6 @@
 namespace behaviors {
 
 using flockid::Vec2;
-
-/// Which controller a sheep runs.
-enum class SheepBehavior { Wander, Strombom };
-inline constexpr Choice<SheepBehavior> kSheepBehaviorChoices[] = {
-    {"wander", SheepBehavior::Wander}, {"strombom", SheepBehavior::Strombom}};
-inline std::span<const Choice<SheepBehavior>> choices(SheepBehavior) { return kSheepBehaviorChoices; }
-
-/// Which controller a shepherd runs.
-enum class ShepherdBehavior { Goto, Herd, Strombom };
-inline constexpr Choice<ShepherdBehavior> kShepherdBehaviorChoices[] = {
-    {"goto", ShepherdBehavior::Goto}, {"herd", ShepherdBehavior::Herd},
-    {"strombom", ShepherdBehavior::Strombom}};
-inline std::span<const Choice<ShepherdBehavior>> choices(ShepherdBehavior) { return kShepherdBehaviorChoices; }
 
 /// Which flock a shepherd works on first (`herd`).
 enum class FlockPolicy { Nearest, Largest, FarthestFromGoal };

@@ -12,6 +12,7 @@
 #include "behaviors/describe.hpp"
 #include "behaviors/observation.hpp"
 #include "behaviors/params.hpp"
+#include "behaviors/registry.hpp"
 #include "flockid/point_labeller.hpp"
 #include "flockid/types.hpp"
 
@@ -205,8 +206,10 @@ struct SheepConfig {
   PlacementConfig placement;
   RobotConfig robot;
   RangerConfig ranger;
-  behaviors::SheepBehavior behavior = behaviors::SheepBehavior::Strombom;
+  behaviors::SheepBehaviorName behavior;  ///< a registered sheep behaviour (default strombom)
   behaviors::SheepModelParams model;
+  /// Own parameters of the registered sheep behaviours that have any.
+  behaviors::BehaviorParams behavior_params = behaviors::sheepBehaviorParams();
 
   template <class V>
   void describe(V& v) {
@@ -214,8 +217,9 @@ struct SheepConfig {
     v.section("placement", placement, "start positions");
     v.section("robot", robot, "body and drive");
     v.section("ranger", ranger, "range sensor");
-    v.field("behavior", behavior, "", "wander | strombom");
+    v.field("behavior", behavior, "", "sheep controller (see Behaviours below)");
     v.section("model", model, "Stromboem sheep model parameters");
+    if (!behavior_params.sets.empty()) v.section("behavior_params", behavior_params, "own parameters of sheep behaviours");
   }
 };
 
@@ -234,8 +238,10 @@ struct ShepherdConfig {
   ViewSharing view = ViewSharing::Individual;
   RobotConfig robot;
   RangerConfig ranger;
-  behaviors::ShepherdBehavior behavior = behaviors::ShepherdBehavior::Herd;
+  behaviors::ShepherdBehaviorName behavior;  ///< a registered shepherd behaviour (default herd)
   behaviors::ShepherdParams params;
+  /// Own parameters of the registered shepherd behaviours that have any.
+  behaviors::BehaviorParams behavior_params = behaviors::shepherdBehaviorParams();
 
   template <class V>
   void describe(V& v) {
@@ -247,8 +253,9 @@ struct ShepherdConfig {
     v.field("view", view, "", "individual | shared");
     v.section("robot", robot, "body and drive");
     v.section("ranger", ranger, "range sensor");
-    v.field("behavior", behavior, "", "goto | herd | strombom");
+    v.field("behavior", behavior, "", "shepherd controller (see Behaviours below)");
     v.section("params", params, "shepherd behaviour parameters");
+    if (!behavior_params.sets.empty()) v.section("behavior_params", behavior_params, "own parameters of shepherd behaviours");
   }
 };
 
