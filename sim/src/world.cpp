@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "base/hash.hpp"
 #include "flockid/truth.hpp"
 #include "scenario/validate.hpp"
 #include "world_impl.hpp"
@@ -303,10 +304,10 @@ void World::setPose(int robot, const behaviors::Pose& pose) {
 std::uint64_t World::stateHash() const {
   const Impl& w = *impl_;
   // FNV-1a over 64-bit words, each word pre-mixed so that nearby values spread.
-  std::uint64_t hash = 0xCBF29CE484222325ull;
+  std::uint64_t hash = base::kFnv1a64Basis;
   auto add = [&hash](std::uint64_t word) {
     std::uint64_t state = word;
-    hash = (hash ^ base::splitMix64(state)) * 0x100000001B3ull;
+    hash = (hash ^ base::splitMix64(state)) * base::kFnv1a64Prime;
   };
   auto bits = [](float f) { return static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)); };
   add(static_cast<std::uint64_t>(w.tick));
