@@ -25,12 +25,6 @@ struct Table {
   std::vector<const Info*> order;
 };
 
-bool inLimits(double value, const Limits& l) {
-  if (l.min_exclusive ? !(value > l.min) : !(value >= l.min)) return false;
-  if (l.max_exclusive ? !(value < l.max) : !(value <= l.max)) return false;
-  return std::isfinite(value);
-}
-
 template <class Info>
 void add(Table<Info>& table, Info info, std::string_view kind) {
   const std::string what = std::string(kind) + " behaviour '" + info.name + "'";
@@ -40,7 +34,7 @@ void add(Table<Info>& table, Info info, std::string_view kind) {
   }
   if (!info.make) throw std::invalid_argument(what + " has no factory");
   for (const ParamSpec& p : info.params) {
-    if (p.key.empty() || !inLimits(p.default_value, p.limits))
+    if (p.key.empty() || !std::isfinite(p.default_value) || !p.limits.contains(p.default_value))
       throw std::invalid_argument(what + ": parameter '" + p.key + "' needs a key and a default within its limits");
   }
   table.order.push_back(&table.entries.emplace_back(std::move(info)));

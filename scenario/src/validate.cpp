@@ -24,12 +24,6 @@ ProblemError::ProblemError(std::vector<Problem> problems)
       }()),
       problems_(std::move(problems)) {}
 
-bool withinLimits(double value, const Limits& l) {
-  if (l.min_exclusive ? !(value > l.min) : !(value >= l.min)) return false;
-  if (l.max_exclusive ? !(value < l.max) : !(value <= l.max)) return false;
-  return true;
-}
-
 std::string formatLimits(const Limits& l) {
   const bool has_min = std::isfinite(l.min), has_max = std::isfinite(l.max);
   if (has_min && has_max) {
@@ -98,7 +92,7 @@ class ValidateVisitor {
   void number(const std::string& path, double v, const Limits& limits) {
     if (rules_.failed({path})) return;
     if (!std::isfinite(v)) rules_.error(path, "must be finite, got " + base::formatNumber(v));
-    else if (!withinLimits(v, limits)) rules_.error(path, "must be " + formatLimits(limits) + ", got " + base::formatNumber(v));
+    else if (!limits.contains(v)) rules_.error(path, "must be " + formatLimits(limits) + ", got " + base::formatNumber(v));
   }
 
   template <class T>
@@ -106,7 +100,7 @@ class ValidateVisitor {
     if constexpr (std::same_as<T, double>) {
       number(path, member, limits);
     } else if constexpr (std::integral<T> && !std::same_as<T, bool>) {
-      if (!rules_.failed({path}) && !withinLimits(static_cast<double>(member), limits))
+      if (!rules_.failed({path}) && !limits.contains(static_cast<double>(member)))
         rules_.error(path, "must be " + formatLimits(limits) + ", got " + std::to_string(member));
     } else if constexpr (std::same_as<T, Vec2>) {
       number(path + "[0]", member.x, limits);

@@ -151,7 +151,7 @@ class LoadVisitor {
       diag_.error(path, "must be finite, got " + node.Scalar());
       return false;
     }
-    if (!withinLimits(*value, limits)) {
+    if (!limits.contains(*value)) {
       diag_.error(path, "must be " + formatLimits(limits) + ", got " + node.Scalar());
       return false;
     }
@@ -203,7 +203,7 @@ class LoadVisitor {
       }
       value = static_cast<T>(*real);
     }
-    if (!withinLimits(static_cast<double>(value), limits)) {
+    if (!limits.contains(static_cast<double>(value))) {
       diag_.error(path, "must be " + formatLimits(limits) + ", got " + text);
       return;
     }

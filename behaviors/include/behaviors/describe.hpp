@@ -12,6 +12,7 @@
 // Enums are described by an ADL-visible `choices(E)` returning std::span<const Choice<E>>.
 // Cross-field rules (e.g. "rectangle obstacles need size") live in a member
 //   void check(std::vector<std::string>& errors) const;   (optional; messages name the key)
+// which the scenario's validation (scenario/validate.hpp) runs, with the Limits.
 
 #include <limits>
 #include <span>
@@ -30,6 +31,13 @@ struct Limits {
   static constexpr Limits nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
   static constexpr Limits unit() { return {0.0, 1.0, false, false}; }  ///< [0, 1]
   static constexpr Limits range(double lo, double hi) { return {lo, hi, false, false}; }
+
+  /// True when `value` keeps these bounds (NaN never does): the one test of a Limits, used by
+  /// the scenario's validation and the behaviour registry.
+  constexpr bool contains(double value) const {
+    if (min_exclusive ? !(value > min) : !(value >= min)) return false;
+    return max_exclusive ? value < max : value <= max;
+  }
 };
 
 /// One named value of an enum as written in scenario files.

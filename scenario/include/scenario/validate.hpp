@@ -56,9 +56,6 @@ std::vector<Problem> validateScenario(const Scenario& scenario, const KeyRecord*
 /// Throws ProblemError when validateScenario finds anything.
 void requireValid(const Scenario& scenario);
 
-/// True when `value` keeps `limits`.
-bool withinLimits(double value, const Limits& limits);
-
 /// The allowed values of `limits` as the schema and messages write them ("> 0", "[0, 1]";
 /// "" when unbounded).
 std::string formatLimits(const Limits& limits);
