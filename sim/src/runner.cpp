@@ -9,6 +9,7 @@
 #include <csignal>
 #include <chrono>
 #include <cstring>
+#include <set>
 #include <stdexcept>
 
 #include "base/hash.hpp"
@@ -18,7 +19,7 @@
 #include "flockid/metrics.hpp"
 #include "sim/atomic_file.hpp"
 #include "sim/metrics_columns.hpp"
-#include "sim/scenario_loader.hpp"
+#include "scenario/loader.hpp"
 #include "sim/trajectory.hpp"
 
 namespace sim {

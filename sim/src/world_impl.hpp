@@ -11,9 +11,8 @@
 #include "behaviors/flock_identifier.hpp"
 #include "behaviors/observation.hpp"
 #include "behaviors/occupancy_grid.hpp"
+#include "behaviors/registry.hpp"
 #include "behaviors/shepherd_mode.hpp"
-#include "behaviors/shepherd_team.hpp"
-#include "behaviors/strombom_sheep.hpp"
 #include "behaviors/wheels.hpp"
 #include "flockid/point_labeller.hpp"
 #include "sim/snapshot.hpp"
@@ -115,9 +114,11 @@ struct World::Impl {
   // Behaviours and apply phases.
   std::vector<behaviors::DriveCommand> commands;
   CommandHook hook;
-  std::vector<behaviors::StrombomSheepState> sheep_states;  // per sheep (strombom)
+  const behaviors::SheepBehaviorInfo* sheep_behavior = nullptr;  // registry entry of sheep.behavior
+  std::unique_ptr<behaviors::SheepController> sheep_controller;
+  std::unique_ptr<behaviors::ShepherdController> shepherd_controller;
+  std::vector<base::Rng*> shepherd_rngs;                    // per shepherd: its behaviour stream
   std::vector<behaviors::ShepherdMode> modes;               // per shepherd
-  behaviors::ShepherdTeam team;                             // herd
   std::vector<behaviors::ShepherdObservation> shepherd_observations;
   std::vector<std::span<const behaviors::TrackedFlock>> shepherd_flocks;
 
@@ -145,7 +146,8 @@ void linkQuietBox2dTimer();
 flockid::PointLabelConfig labelConfig(const Scenario& scenario);
 
 /// Builds walls, obstacles and the bitmap map into `world`; fills the snapshot parts.
-/// Throws std::runtime_error naming the key on a bad obstacle or unreadable map.
+/// Throws ProblemError (scenario/validate.hpp) at the key of an obstacle Box2D cannot build or
+/// of an unreadable map.
 void buildArena(b2World& world, const Scenario& scenario,
                 std::vector<SnapshotObstacle>& obstacles, std::shared_ptr<const SnapshotMap>& map);
 
@@ -155,7 +157,8 @@ behaviors::OccupancyGrid plannerGrid(const StaticGeometry& statics, const Scenar
                                      double robot_radius);
 
 /// Start poses of the sheep then the shepherds, per sheep.placement and shepherds.start.
-/// Throws std::runtime_error naming the key when they cannot be placed.
+/// Throws ProblemError at the key that cannot be placed (a start pose in an obstacle, no free
+/// spot left).
 std::vector<behaviors::Pose> placeRobots(const Scenario& scenario, const StaticGeometry& statics);
 
 }  // namespace sim

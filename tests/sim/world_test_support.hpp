@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "sim/scenario.hpp"
+#include "scenario/scenario.hpp"
 #include "sim/world.hpp"
 
 namespace sim::testing {
@@ -18,10 +18,10 @@ inline Scenario smallArena(const std::vector<flockid::Vec2>& sheep = {}) {
   s.sheep.count = static_cast<int>(sheep.size());
   s.sheep.placement.type = PlacementType::List;
   s.sheep.placement.positions = sheep;
-  s.sheep.behavior = behaviors::SheepBehavior::Wander;
+  s.sheep.behavior = {"wander"};
   s.sheep.ranger.rays = 0;
   s.shepherds.count = 0;
-  s.shepherds.behavior = behaviors::ShepherdBehavior::Goto;
+  s.shepherds.behavior = {"goto"};
   s.shepherds.ranger.rays = 0;
   s.run.time_limit = 100.0;
   s.goal.centre = {18.0, 18.0};
