@@ -6,7 +6,8 @@
 // (the outputs still hold only whole rows and records, and summary.json is never truncated).
 // A run whose robots' poses become non-finite stops with outcome "diverged" and exit status 4.
 //
-// A folder that already holds a run's outputs is refused unless --overwrite; then the run
+// A folder that already holds a run's outputs is refused unless --overwrite (without --out,
+// the run takes the next free sibling of the default folder instead); with it the run
 // goes to a hidden staging folder beside it (.<name>.new-PID) and replaces the earlier
 // outputs only once it has finished (success or time_limit): an interrupted or diverged
 // rerun leaves them as they were and says where its own outputs are.
@@ -127,9 +128,23 @@ void registerRun(CLI::App& app, int& exit_code) {
     }
 
     // The scenario's name comes from a file: one safe path component, never "../x" or "/abs".
-    const fs::path out_dir = !args->out.empty() ? fs::path(args->out)
-                                                : fs::path("runs") / base::safeFileName(scenario.name + "-" +
-                                                                                        std::to_string(scenario.run.seed));
+    fs::path out_dir = !args->out.empty() ? fs::path(args->out)
+                                          : fs::path("runs") / base::safeFileName(scenario.name + "-" +
+                                                                                  std::to_string(scenario.run.seed));
+    // Without --out the user chose no folder, so rerunning the same command must not fail:
+    // the run takes the first free sibling (runs/default-1.run2, .run3, ...) and says so;
+    // the earlier outputs stay as they were.
+    if (args->out.empty() && !args->overwrite && holdsRunOutputs(out_dir)) {
+      const fs::path first = out_dir;
+      std::error_code probe;
+      for (int k = 2; holdsRunOutputs(out_dir) || fs::exists(out_dir, probe); ++k) {
+        out_dir = first.parent_path() / (first.filename().string() + ".run" + std::to_string(k));
+      }
+      if (!args->quiet) {
+        std::fprintf(stderr, "herdsim: %s holds an earlier run; this one writes to %s\n", first.string().c_str(),
+                     out_dir.string().c_str());
+      }
+    }
     // An earlier run's outputs are never mixed with this run's nor lost to an unfinished
     // one: refused without --overwrite; with it this run goes to a staging folder beside them
     // and replaces them only when it has finished.

@@ -267,6 +267,31 @@ TEST(HostileCli, ScenarioNameIsSanitisedIntoTheDefaultOutputPath) {
   EXPECT_EQ(runs, 2u);
 }
 
+// Rerunning the README's first command must work: without --out, a run whose default folder
+// holds an earlier run writes to the next free sibling and leaves the earlier one as it was.
+TEST(HostileCli, RerunWithoutOutTakesTheNextFreeDefaultFolder) {
+  const fs::path d = dir();
+  fs::create_directories(d / "work");
+  spit(d / "s.yaml", "name: twice\nrun:\n  time_limit: 1\n");
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(runLimited({"run", (d / "s.yaml").string(), "--quiet"}, d / "log", 60.0, {}, d / "work").status, 0);
+  }
+  const fs::path runs = d / "work" / "runs";
+  const std::string first = slurp(runs / "twice-1" / "summary.json");
+  for (const char* name : {"twice-1", "twice-1.run2", "twice-1.run3"}) {
+    EXPECT_TRUE(fs::exists(runs / name / "summary.json")) << name;
+    EXPECT_TRUE(fs::exists(runs / name / "metrics.csv")) << name;
+  }
+  EXPECT_FALSE(fs::exists(runs / "twice-1.run4"));
+  // The same scenario and seed give the same metrics in every folder.
+  EXPECT_EQ(slurp(runs / "twice-1" / "metrics.csv").substr(0, 200), slurp(runs / "twice-1.run3" / "metrics.csv").substr(0, 200));
+  EXPECT_FALSE(first.empty());
+  // With --out the earlier outputs are still refused.
+  EXPECT_EQ(runLimited({"run", (d / "s.yaml").string(), "--quiet", "--out", (runs / "twice-1").string()}, d / "log", 60.0, {},
+                       d / "work").status,
+            1);
+}
+
 // Finding 2: `label --out d` onto a device node replaced the node with a regular file.
 TEST(HostileCli, LabelOutOntoADeviceNodeKeepsTheNode) {
   const fs::path d = dir();
