@@ -127,6 +127,15 @@ std::string typeName() {
 /// of a name that is not among `names`.
 std::string unknownName(const std::string& text, const std::vector<std::string>& names);
 
+/// The bounds of each number of a list element that is not a described struct: the
+/// vertices, positions and start poses are coordinates (a start pose's heading included, in
+/// rad), so every one of them fits a float when it reaches Box2D.
+template <class T>
+constexpr Limits elementLimits() {
+  if constexpr (std::same_as<T, Vec2> || std::same_as<T, Pose>) return Limits::coordinate();
+  else return Limits{};
+}
+
 /// Which keys of an obstacle apply to its shape (the others must not be written).
 inline bool obstacleKeyApplies(ObstacleShape shape, std::string_view key) {
   if (key == "type") return true;

@@ -3,6 +3,8 @@
 #include "scenario/loader.hpp"
 
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "base/files.hpp"
 #include "reading.hpp"
@@ -31,20 +33,107 @@ Scenario loadTree(YAML::Node root, std::string_view file_label, const std::files
   return scenario;
 }
 
+/// The text with every line break as "\n": a CR-only file (old Mac) read as one comment
+/// line, and a CRLF one kept a CR at the end of each value. One break stays one line, so
+/// line and column numbers are those of the file as written.
+std::string normaliseLineBreaks(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '\r') {
+      out += text[i];
+    } else {
+      out += '\n';
+      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+    }
+  }
+  return out;
+}
+
+/// True when the quoted scalar that opens at `pos` of `text` is closed in the text. yaml-cpp
+/// accepts `name: "abc` at the end of the input as if the quote were closed.
+bool quoteClosed(const std::string& text, std::size_t pos) {
+  const char quote = text[pos];
+  for (std::size_t i = pos + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // an escaped character, "\"" included
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') ++i;  // '' is an escaped quote
+      else return true;
+    }
+  }
+  return false;
+}
+
+/// Reports the first quoted scalar of the tree that its file never closes.
+bool findUnclosedQuote(const YAML::Node& node, const std::string& text, Diagnostics& diag) {
+  if (node.IsScalar()) {
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null() || mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text.size()) return false;
+    const char c = text[static_cast<std::size_t>(mark.pos)];
+    if ((c == '"' || c == '\'') && !quoteClosed(text, static_cast<std::size_t>(mark.pos))) {
+      diag.fileError(std::string("unterminated quoted string (no closing ") + c + ")", toPosition(mark));
+      return true;
+    }
+    return false;
+  }
+  if (node.IsSequence()) {
+    for (const YAML::Node& element : node) {
+      if (findUnclosedQuote(element, text, diag)) return true;
+    }
+  } else if (node.IsMap()) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (findUnclosedQuote(it->first, text, diag) || findUnclosedQuote(it->second, text, diag)) return true;
+    }
+  }
+  return false;
+}
+
+/// The 0-based line of the `n`th document marker ("---" at the start of a line), or -1.
+int documentMarkerLine(const std::string& text, int n) {
+  int line = 0, seen = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const bool line_start = i == 0 || text[i - 1] == '\n';
+    if (line_start && text.compare(i, 3, "---") == 0 &&
+        (i + 3 == text.size() || text[i + 3] == ' ' || text[i + 3] == '\n' || text[i + 3] == '\t')) {
+      if (++seen == n) return line;
+    }
+    if (text[i] == '\n') ++line;
+  }
+  return -1;
+}
+
 }  // namespace
 
 Scenario loadScenarioFromString(std::string_view yaml, std::string_view file_label,
                                 const std::filesystem::path& base_dir, std::span<const std::string> overrides,
                                 ScenarioLocator* locator) {
   Diagnostics diag{std::string(file_label)};
+  const std::string text = normaliseLineBreaks(yaml);
   YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::ParserException& e) {
-    diag.fileError("YAML syntax error: " + e.msg, toPosition(e.mark));
+  const auto fail = [&] {
     if (locator != nullptr) *locator = diag.locator();
     throw ScenarioError(diag.take());
+  };
+  try {
+    std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      // A second document would be silently ignored: the file is not what its author thinks.
+      YAML::Mark mark = documents[1].Mark();
+      if (mark.is_null()) {
+        const int first = documentMarkerLine(text, 1), second = documentMarkerLine(text, 2);
+        mark.line = text.starts_with("---") ? second : first;
+        mark.column = 0;
+      }
+      diag.fileError("a scenario file holds one YAML document; a second one starts here", toPosition(mark));
+      fail();
+    }
+    if (!documents.empty()) root = documents[0];
+  } catch (const YAML::ParserException& e) {
+    diag.fileError("YAML syntax error: " + e.msg, toPosition(e.mark));
+    fail();
   }
+  if (findUnclosedQuote(root, text, diag)) fail();
   Scenario scenario = loadTree(root, file_label, base_dir, overrides, diag);
   if (locator != nullptr) *locator = diag.locator();
   if (!diag.empty()) throw ScenarioError(diag.take());

@@ -54,7 +54,12 @@ class SchemaVisitor {
         default_value += "]";
       }
     }
-    out_.push_back({path, type, "", default_value, "", std::string(doc)});
+    std::string range;
+    if constexpr (!Described<T>) {
+      range = formatLimits(elementLimits<T>());
+      if (!range.empty()) range = "each " + range;
+    }
+    out_.push_back({path, type, "", default_value, range, std::string(doc)});
     if constexpr (Described<T>) {
       T element{};
       SchemaVisitor child(out_, path + "[]");

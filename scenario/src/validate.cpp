@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "base/number_text.hpp"
+#include "behaviors/shepherd_team.hpp"
 #include "field_kinds.hpp"
 #include "rules.hpp"
 
@@ -72,7 +73,7 @@ class ValidateVisitor {
     for (std::size_t i = 0; i < member.size(); ++i) {
       const std::string element = path + "[" + std::to_string(i) + "]";
       if constexpr (Described<T>) visit(element, member[i]);
-      else value(element, member[i], Limits{});
+      else value(element, member[i], elementLimits<T>());
     }
   }
 
@@ -199,15 +200,49 @@ void checkObstacles(Rules& rules) {
   }
 }
 
+/// Most physics steps per control tick: a control rate far below the physics rate would make
+/// one tick take hours of wall time between two looks at the stop flag.
+constexpr double kMaxSubsteps = 1e4;
+
 void checkRates(Rules& rules) {
   // An integer number of physics steps per control tick.
   const WorldConfig& w = rules.s.world;
   const double ratio = w.physics_hz / w.control_hz;
-  if (!rules.failed({"world.physics_hz", "world.control_hz"}) &&
-      (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)) {
+  if (rules.failed({"world.physics_hz", "world.control_hz"})) return;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
     rules.error("world.physics_hz", "must be an integer multiple of world.control_hz (" +
                                         base::formatNumber(w.control_hz) + " Hz), got " +
                                         base::formatNumber(w.physics_hz) + " Hz");
+  } else if (std::round(ratio) > kMaxSubsteps) {
+    rules.error("world.physics_hz", "world.physics_hz / world.control_hz must be at most " +
+                                        base::formatNumber(kMaxSubsteps) + " physics steps per control tick, got " +
+                                        base::formatNumber(std::round(ratio)));
+  }
+  // At least one control tick: a time limit shorter than a tick would end the run before it
+  // starts (time_limit 1e308 used to overflow the tick count to 0, a silent no-op). The
+  // Limits keep time_limit * control_hz <= 1e15 ticks, far inside an int64.
+  const RunConfig& run = rules.s.run;
+  if (!rules.failed({"run.time_limit"}) && run.time_limit * w.control_hz < 1.0) {
+    rules.error("run.time_limit", "run.time_limit * world.control_hz must be at least one control tick (" +
+                                      base::formatNumber(1.0 / w.control_hz) + " s), got " +
+                                      base::formatNumber(run.time_limit) + " s");
+  }
+}
+
+void checkLookouts(Rules& rules) {
+  // The exploration lattice (behaviors::lookoutPoints) is sized before anything is allocated:
+  // world.size / (0.9 * sqrt(2) * shepherds.vision_radius) points per side.
+  const Scenario& s = rules.s;
+  if (s.shepherds.count == 0 || !s.shepherds.params.explore ||
+      rules.failed({"world.size", "shepherds.vision_radius", "shepherds.params.explore"}))
+    return;
+  const double side = 0.9 * std::sqrt(2.0) * s.shepherds.vision_radius;
+  const double points = std::ceil(s.world.size.x / side - 1e-9) * std::ceil(s.world.size.y / side - 1e-9);
+  if (!(points <= behaviors::kMaxLookoutPoints)) {
+    rules.error("shepherds.vision_radius",
+                "world.size / shepherds.vision_radius gives an exploration lattice of " + base::formatNumber(points) +
+                    " lookout points (at most " + base::formatNumber(behaviors::kMaxLookoutPoints) +
+                    "): raise the vision radius or set shepherds.params.explore: false");
   }
 }
 
@@ -241,6 +276,7 @@ std::vector<Problem> validateScenario(const Scenario& scenario, const KeyRecord*
   detail::ValidateVisitor fields(rules, "");
   const_cast<Scenario&>(scenario).describe(fields);  // describe() takes non-const; the visitor only reads
   detail::checkRates(rules);
+  detail::checkLookouts(rules);
   detail::checkObstacles(rules);
   detail::checkGoal(rules);
   detail::checkPlacement(rules);

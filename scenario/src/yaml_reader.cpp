@@ -87,7 +87,7 @@ class LoadVisitor {
       if constexpr (Described<T>) {
         readStruct(element, element_path, member[i]);
       } else {
-        read(element, element_path, member[i], Limits{});
+        read(element, element_path, member[i], elementLimits<T>());
       }
     }
   }

@@ -11,3 +11,5 @@ herdsim_add_test(test_hostile_cli SOURCES hostile_cli_test.cpp DEPS base nlohman
 add_dependencies(test_hostile_cli herdsim)
 herdsim_add_test(test_methods_cli SOURCES methods_cli_test.cpp DEPS flockid nlohmann_json::nlohmann_json)
 add_dependencies(test_methods_cli herdsim)
+herdsim_add_test(test_hostile_values SOURCES hostile_values_test.cpp DEPS scenario base)
+add_dependencies(test_hostile_values herdsim)

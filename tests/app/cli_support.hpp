@@ -1,7 +1,11 @@
 #pragma once
 // Test helpers for CLI tests: run the real herdsim binary (HERDSIM_BIN) and capture its output.
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <cstdlib>
 #include <filesystem>
@@ -47,6 +51,21 @@ inline CliResult waitHerdsim(pid_t pid, const std::filesystem::path& dir) {
   r.out = slurp(dir / "stdout");
   r.err = slurp(dir / "stderr");
   return r;
+}
+
+/// Waits for `pid` at most `limit_s` seconds of wall time: its shell status, or -1 when it
+/// was still running (it is SIGKILLed and reaped then), so a hang shows as a failure.
+inline int waitWithin(pid_t pid, double limit_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  for (;;) {
+    if (const auto exit = base::tryWait(pid)) return exit->shellStatus();
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      base::waitFor(pid);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 /// Runs herdsim with `args` to completion.

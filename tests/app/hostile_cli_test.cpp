@@ -47,22 +47,8 @@ CliResult runLimited(const std::vector<std::string>& args, const fs::path& log_d
   options.stdout_file = stdout_file.empty() ? log_dir / "stdout" : stdout_file;
   options.stderr_file = log_dir / "stderr";
   options.working_dir = cwd;
-  const int pid = base::spawn(argv, options);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
   CliResult r;
-  for (;;) {
-    if (const auto exit = base::tryWait(pid)) {
-      r.status = exit->shellStatus();
-      break;
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      ::kill(pid, SIGKILL);
-      base::waitFor(pid);
-      r.status = -1;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  r.status = herdsim::test::waitWithin(base::spawn(argv, options), limit_s);
   if (stdout_file.empty()) r.out = slurp(log_dir / "stdout");
   r.err = slurp(log_dir / "stderr");
   return r;
@@ -101,7 +87,13 @@ TEST_P(DivergingValue, RunEndsByItselfWithACleanStatus) {
                                   "--set", "run.time_limit=20"},
                                  d / "log");
   ASSERT_NE(r.status, -1) << "still running after 60 s: " << GetParam();
-  EXPECT_TRUE(r.status == 0 || r.status == 4) << "status " << r.status << "\n" << r.err;
+  // Most of these values are now refused up front (status 1, the key named: every number is
+  // bounded where it is read); what passes either runs or diverges cleanly.
+  EXPECT_TRUE(r.status == 0 || r.status == 1 || r.status == 4) << "status " << r.status << "\n" << r.err;
+  if (r.status == 1) {
+    const std::string param = GetParam();
+    EXPECT_NE(r.err.find(param.substr(0, param.find('='))), std::string::npos) << r.err;
+  }
   if (r.status == 4) {
     EXPECT_NE(r.err.find("diverged"), std::string::npos) << r.err;
     const auto summary = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
@@ -120,8 +112,14 @@ TEST(HostileCli, HugeSheepStepDivergesWithStatus4) {
   const CliResult r = runLimited({"run", kDefault, "--quiet", "--out", (d / "out").string(), "--set",
                                   "sheep.model.delta=1e308"},
                                  d / "log");
-  ASSERT_EQ(r.status, 4) << r.err;
-  EXPECT_NE(r.err.find("non-finite pose"), std::string::npos) << r.err;
+  // Refused before anything runs since the step is bounded (sheep.model.delta <= 1e4); the
+  // divergence guard (status 4) stays as a backstop for what bounds cannot foresee.
+  EXPECT_TRUE(r.status == 1 || r.status == 4) << r.err;
+  if (r.status == 1) {
+    EXPECT_NE(r.err.find("sheep.model.delta: must be"), std::string::npos) << r.err;
+  } else {
+    EXPECT_NE(r.err.find("non-finite pose"), std::string::npos) << r.err;
+  }
 }
 
 // Finding 1: `run ... --set sheep.model.delta=1e308 & sleep; kill -TERM` stayed alive.
@@ -143,7 +141,9 @@ TEST(HostileCli, SigtermStopsARunWithDivergingValues) {
   }
   // Diverged before the signal arrived (4), stopped by it (143), or killed by it before the
   // handlers were installed (signal 15): all end it.
-  EXPECT_TRUE(exit->shellStatus() == 4 || exit->shellStatus() == 128 + SIGTERM) << exit->describe();
+  // Refused up front (1) since the step is bounded.
+  EXPECT_TRUE(exit->shellStatus() == 1 || exit->shellStatus() == 4 || exit->shellStatus() == 128 + SIGTERM)
+      << exit->describe();
 }
 
 // Finding 1: a sweep containing such a point never finished.
@@ -154,10 +154,12 @@ TEST(HostileCli, SweepWithADivergingPointFinishes) {
   const CliResult r = runLimited({"sweep", (d / "sweep.yaml").string(), "--quiet", "-j", "2", "--out",
                                   (d / "out").string()},
                                  d / "log", 120.0);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const std::string csv = slurp(d / "out" / "sweep.csv");
-  EXPECT_NE(csv.find(",ok,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("exit status 4"), std::string::npos) << csv;
+  // The point is now refused before any run starts: its value is out of sheep.model.delta's
+  // bounds, and the sweep says where (file:line:col of the value).
+  ASSERT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("sweep.yaml:3:28: parameters.sheep.model.delta: value 1e308: sheep.model.delta: must be"),
+            std::string::npos)
+      << r.err;
 }
 
 // Finding 3: a truncated or bit-flipped trajectory made render replace the frames and exit 0.

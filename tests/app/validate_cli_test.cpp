@@ -31,7 +31,7 @@ TEST(ValidateCli, ReportsEveryErrorAndExitsOne) {
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, file.string() + ":2:3: sheep.cout: unknown key 'cout'; did you mean 'count'?\n" +
-                       file.string() + ":3:19: sheep.robot.radius: must be > 0, got -1\n" + file.string() +
+                       file.string() + ":3:19: sheep.robot.radius: must be [0.001, 1000], got -1\n" + file.string() +
                        ":4:19: flockid.method: unknown value 'gird'; expected one of grid | exact | compact-area | "
                        "flock-blobs | perceived-centre (did you mean 'grid'?)\n"
                        "--set run.seed=x: run.seed: expected an integer, got 'x'\n");

@@ -171,12 +171,88 @@ TEST(ScenarioLoader, WrongTypes) {
 
 TEST(ScenarioLoader, OutOfRangeValues) {
   EXPECT_EQ(single("sheep:\n  robot:\n    radius: -0.1\n"),
-            "t.yaml:3:13: sheep.robot.radius: must be > 0, got -0.1");
-  EXPECT_EQ(single("world:\n  control_hz: 0\n"), "t.yaml:2:15: world.control_hz: must be > 0, got 0");
+            "t.yaml:3:13: sheep.robot.radius: must be [0.001, 1000], got -0.1");
+  EXPECT_EQ(single("world:\n  control_hz: 0\n"), "t.yaml:2:15: world.control_hz: must be [0.001, 1000000], got 0");
   EXPECT_EQ(single("run: {goal_fraction: 1.5}\n"), "t.yaml:1:22: run.goal_fraction: must be [0, 1], got 1.5");
   EXPECT_EQ(single("output:\n  png_level: 10\n"), "t.yaml:2:14: output.png_level: must be [0, 9], got 10");
-  EXPECT_EQ(single("world:\n  size: [40, -1]\n"), "t.yaml:2:14: world.size[1]: must be > 0, got -1");
+  EXPECT_EQ(single("world:\n  size: [40, -1]\n"), "t.yaml:2:14: world.size[1]: must be (0, 1000000], got -1");
   EXPECT_EQ(single("run: {time_limit: .inf}\n"), "t.yaml:1:19: run.time_limit: must be finite, got .inf");
+}
+
+// Issue 15, finding 4 and 6: every number is bounded where it is read, below FLT_MAX where
+// it reaches Box2D, and the tick counts are at least one and fit an int64.
+TEST(ScenarioLoader, NumbersAreBoundedWhereTheyAreRead) {
+  EXPECT_EQ(single("sheep:\n  robot: {density: 1e308}\n"),
+            "t.yaml:2:20: sheep.robot.density: must be [1e-06, 1000000000], got 1e308");
+  EXPECT_EQ(single("shepherds:\n  count: 1\n  start: [[18, 18, 1e39]]\n"),
+            "t.yaml:3:20: shepherds.start[0][2]: must be [-10000000, 10000000], got 1e39");
+  EXPECT_EQ(single("world:\n  obstacles:\n    - {type: polygon, points: [[1e39, 1], [2, 2], [1, 3]]}\n"),
+            "t.yaml:3:33: world.obstacles[0].points[0][0]: must be [-10000000, 10000000], got 1e39");
+  EXPECT_EQ(single("world:\n  obstacles:\n    - {type: rectangle, centre: [5, 5], size: [1, 1], angle: 1e300}\n"),
+            "t.yaml:3:62: world.obstacles[0].angle: must be [-10000, 10000], got 1e300");
+  EXPECT_EQ(single("sheep:\n  model: {scale: 1e308}\n"),
+            "t.yaml:2:18: sheep.model.scale: must be [1e-06, 1000], got 1e308");
+  EXPECT_EQ(single("run: {time_limit: 1e308}\n"), "t.yaml:1:19: run.time_limit: must be (0, 1000000000], got 1e308");
+  EXPECT_EQ(single("world: {physics_hz: 1e308}\n"),
+            "t.yaml:1:21: world.physics_hz: must be [0.001, 1000000], got 1e308");
+  EXPECT_EQ(single("world: {control_hz: 1e-308}\n"),
+            "t.yaml:1:21: world.control_hz: must be [0.001, 1000000], got 1e-308");
+  EXPECT_EQ(single("world: {size: [1e12, 20]}\n"), "t.yaml:1:16: world.size[0]: must be (0, 1000000], got 1e12");
+}
+
+TEST(ScenarioLoader, CrossFieldProductsAreCheckedBeforeAllocating) {
+  // Fewer than one control tick: the run would end before it starts.
+  EXPECT_EQ(single("run: {time_limit: 0.01}\n"),
+            "t.yaml:1:19: run.time_limit: run.time_limit * world.control_hz must be at least one control tick "
+            "(0.1 s), got 0.01 s");
+  // More physics steps per control tick than the stop flag can wait for.
+  EXPECT_EQ(single("world: {physics_hz: 1000000, control_hz: 1}\n"),
+            "t.yaml:1:21: world.physics_hz: world.physics_hz / world.control_hz must be at most 10000 physics "
+            "steps per control tick, got 1000000");
+  // The exploration lattice: world.size / vision radius.
+  EXPECT_EQ(single("shepherds: {count: 1, vision_radius: 1e-3}\n"),
+            "t.yaml:1:38: shepherds.vision_radius: world.size / shepherds.vision_radius gives an exploration "
+            "lattice of 987656329 lookout points (at most 1048576): raise the vision radius or set "
+            "shepherds.params.explore: false");
+  EXPECT_NO_THROW(load("shepherds: {count: 1, vision_radius: 1e-3, params: {explore: false}}\n"));
+}
+
+// Issue 15, finding 6: line breaks of every convention, unterminated strings and extra
+// documents.
+TEST(ScenarioLoader, CrOnlyAndCrlfLineBreaksReadLikeLf) {
+  const std::string lf = "# a comment\nname: trial\nworld:\n  size: [50, 45]\nsheep:\n  count: 7\n";
+  std::string cr = lf, crlf;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  for (const std::string& text : {cr, crlf}) {
+    const sim::Scenario s = load(text);
+    EXPECT_EQ(s.name, "trial");
+    EXPECT_EQ(s.world.size, (sim::Vec2{50, 45}));
+    EXPECT_EQ(s.sheep.count, 7);
+    EXPECT_EQ(sim::dumpScenario(s), sim::dumpScenario(load(lf)));
+  }
+  // Errors keep the line numbers of the file as written.
+  EXPECT_EQ(single("world:\r  size: [30, -1]\r"), "t.yaml:2:14: world.size[1]: must be (0, 1000000], got -1");
+  EXPECT_EQ(single("world:\r\n  size: [30, -1]\r\n"), "t.yaml:2:14: world.size[1]: must be (0, 1000000], got -1");
+}
+
+TEST(ScenarioLoader, UnterminatedQuotedStringIsAnError) {
+  EXPECT_EQ(single("name: \"abc\n"), "t.yaml:1:7: unterminated quoted string (no closing \")");
+  EXPECT_EQ(single("world:\n  size: [1, 2]\nname: 'abc\n"), "t.yaml:3:7: unterminated quoted string (no closing ')");
+  // Without a line break after it yaml-cpp sees the end of the input itself.
+  EXPECT_EQ(single("name: \"abc"), "t.yaml:1:11: YAML syntax error: illegal EOF in scalar");
+  // Closed strings, escaped quotes included, are fine.
+  EXPECT_EQ(load("name: \"a\\\"b\"\n").name, "a\"b");
+  EXPECT_EQ(load("name: 'it''s'\n").name, "it's");
+}
+
+TEST(ScenarioLoader, SecondYamlDocumentIsAnError) {
+  EXPECT_EQ(single("name: a\n---\nname: b\n"),
+            "t.yaml:3:1: a scenario file holds one YAML document; a second one starts here");
+  EXPECT_EQ(single("---\nname: a\n---\nname: b\n"),
+            "t.yaml:4:1: a scenario file holds one YAML document; a second one starts here");
+  // One document, with or without its markers, is fine.
+  EXPECT_EQ(load("---\nname: a\n...\n").name, "a");
 }
 
 TEST(ScenarioLoader, BadEnumNames) {
@@ -260,10 +336,10 @@ shepherds:
   start: [[1, 1, 0], [2, 2, 0]]
 )");
   const std::vector<std::string> expected = {
-      "t.yaml:2:14: world.size[1]: must be > 0, got 0",
+      "t.yaml:2:14: world.size[1]: must be (0, 1000000], got 0",
       "t.yaml:3:3: world.physic_hz: unknown key 'physic_hz'; did you mean 'physics_hz'?",
       "t.yaml:5:10: sheep.count: must be [0, 10000000], got -4",
-      "t.yaml:6:19: sheep.robot.radius: must be > 0, got 0",
+      "t.yaml:6:19: sheep.robot.radius: must be [0.001, 1000], got 0",
       "t.yaml:8:11: flockid.method: unknown value 'nope'; expected one of grid | exact | compact-area | "
       "flock-blobs | perceived-centre",
       "t.yaml:11:3: shepherds.start: has 2 poses but shepherds.count is 1",
@@ -376,7 +452,7 @@ TEST(ScenarioSchema, PathsAreUniqueAndIncludeTheDocumentedKeys) {
   const auto size = std::find_if(schema.begin(), schema.end(), [](const auto& e) { return e.path == "world.size"; });
   EXPECT_EQ(size->unit, "m");
   EXPECT_EQ(size->default_value, "[40, 40]");
-  EXPECT_EQ(size->range, "each > 0");
+  EXPECT_EQ(size->range, "each (0, 1000000]");
 }
 
 // The schema and the loader agree: every scalar key accepts its own default through --set.

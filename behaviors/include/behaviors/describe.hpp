@@ -31,6 +31,19 @@ struct Limits {
   static constexpr Limits nonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
   static constexpr Limits unit() { return {0.0, 1.0, false, false}; }  ///< [0, 1]
   static constexpr Limits range(double lo, double hi) { return {lo, hi, false, false}; }
+  /// (0, hi]: a positive value with a ceiling.
+  static constexpr Limits positiveUpTo(double hi) { return {0.0, hi, true, false}; }
+  /// [0, hi]: a non-negative value with a ceiling.
+  static constexpr Limits nonNegativeUpTo(double hi) { return {0.0, hi, false, false}; }
+  /// [-1e7, 1e7] m: a position (centres, corners, vertices, start poses). Ten times the largest
+  /// arena (world.size <= 1e6 m), far inside a float (Box2D takes floats: FLT_MAX ~ 3.4e38).
+  static constexpr Limits coordinate() { return range(-1e7, 1e7); }
+  /// (0, 1e7] m: a length or distance (sizes, radii, ranges, tolerances).
+  static constexpr Limits length() { return positiveUpTo(1e7); }
+  /// [0, 1e7] m: a length that may be zero.
+  static constexpr Limits lengthOrZero() { return nonNegativeUpTo(1e7); }
+  /// [0, 1e6]: a weight, gain or factor without a natural ceiling.
+  static constexpr Limits weight() { return nonNegativeUpTo(1e6); }
 
   /// True when `value` keeps these bounds (NaN never does): the one test of a Limits, used by
   /// the scenario's validation and the behaviour registry.

@@ -63,9 +63,9 @@ struct AvoidanceParams {
   template <class V>
   void describe(V& v) {
     v.field("enabled", enabled, "", "avoid what the ranger sees (false: ignore it; bodies still collide)");
-    v.field("distance", distance, "m", "clearance below which a ranger reading repels", Limits::nonNegative());
-    v.field("critical", critical, "m", "clearance below which avoidance overrides every other goal", Limits::nonNegative());
-    v.field("weight", weight, "", "repulsion at the critical clearance, relative to the desired speed", Limits::nonNegative());
+    v.field("distance", distance, "m", "clearance below which a ranger reading repels", Limits::lengthOrZero());
+    v.field("critical", critical, "m", "clearance below which avoidance overrides every other goal", Limits::lengthOrZero());
+    v.field("weight", weight, "", "repulsion at the critical clearance, relative to the desired speed", Limits::weight());
   }
   /// Cross-field rule: critical < distance (or both 0 = avoidance off).
   void check(std::vector<std::string>& errors) const {
@@ -82,8 +82,8 @@ struct DriveParams {
 
   template <class V>
   void describe(V& v) {
-    v.field("turn_gain", turn_gain, "1/s", "turn rate per radian of heading error (lowered where it would turn past the heading)", Limits::positive());
-    v.field("arrive_gain", arrive_gain, "1/s", "speed per metre of distance when arriving at a point", Limits::positive());
+    v.field("turn_gain", turn_gain, "1/s", "turn rate per radian of heading error (lowered where it would turn past the heading)", Limits::positiveUpTo(1e6));
+    v.field("arrive_gain", arrive_gain, "1/s", "speed per metre of distance when arriving at a point", Limits::positiveUpTo(1e6));
   }
 };
 
@@ -110,18 +110,18 @@ struct SheepModelParams {
 
   template <class V>
   void describe(V& v) {
-    v.field("scale", scale, "m", "metres per model length unit", Limits::positive());
+    v.field("scale", scale, "m", "metres per model length unit", Limits::range(1e-6, 1e3));
     v.field("n_nearest", n_nearest, "", "neighbours in the local centre of mass", Limits::range(1, 1e6));
-    v.field("ra", ra, "model", "sheep-sheep repulsion radius", Limits::positive());
-    v.field("rs", rs, "model", "shepherd detection radius", Limits::positive());
-    v.field("h", h, "", "inertia weight", Limits::nonNegative());
-    v.field("c", c, "", "attraction weight toward local centre of mass", Limits::nonNegative());
-    v.field("rho_a", rho_a, "", "sheep-sheep repulsion weight", Limits::nonNegative());
-    v.field("rho_s", rho_s, "", "shepherd repulsion weight", Limits::nonNegative());
-    v.field("e", e, "", "noise weight", Limits::nonNegative());
-    v.field("delta", delta, "model/tick", "speed (when fleeing, and of a grazing step)", Limits::positive());
+    v.field("ra", ra, "model", "sheep-sheep repulsion radius", Limits::positiveUpTo(1e4));
+    v.field("rs", rs, "model", "shepherd detection radius", Limits::positiveUpTo(1e4));
+    v.field("h", h, "", "inertia weight", Limits::weight());
+    v.field("c", c, "", "attraction weight toward local centre of mass", Limits::weight());
+    v.field("rho_a", rho_a, "", "sheep-sheep repulsion weight", Limits::weight());
+    v.field("rho_s", rho_s, "", "shepherd repulsion weight", Limits::weight());
+    v.field("e", e, "", "noise weight", Limits::weight());
+    v.field("delta", delta, "model/tick", "speed (when fleeing, and of a grazing step)", Limits::positiveUpTo(1e4));
     v.field("p_graze", p_graze, "", "probability of a grazing step per tick when no shepherd is within rs", Limits::unit());
-    v.field("wander_speed", wander_speed, "m/s", "speed of the wander behaviour", Limits::nonNegative());
+    v.field("wander_speed", wander_speed, "m/s", "speed of the wander behaviour", Limits::nonNegativeUpTo(1e6));
     v.field("wander_turn", wander_turn, "rad", "wander's largest random heading change per tick", Limits::range(0, 3.141592653589793));
     v.section("avoidance", avoidance, "ranger-based obstacle avoidance");
     v.section("drive", drive, "heading to (v, omega) mapping");
@@ -143,9 +143,9 @@ struct StrombomShepherdParams {
 
   template <class V>
   void describe(V& v) {
-    v.field("delta_s", delta_s, "model/tick", "shepherd speed", Limits::positive());
-    v.field("e", e, "", "noise weight on the shepherd's heading", Limits::nonNegative());
-    v.field("near_factor", near_factor, "", "near a sheep = within near_factor * ra", Limits::nonNegative());
+    v.field("delta_s", delta_s, "model/tick", "shepherd speed", Limits::positiveUpTo(1e4));
+    v.field("e", e, "", "noise weight on the shepherd's heading", Limits::weight());
+    v.field("near_factor", near_factor, "", "near a sheep = within near_factor * ra", Limits::weight());
     v.field("near_sheep", near_sheep, "", "stop | slow | noise: what to do when near a sheep");
     v.field("slow_factor", slow_factor, "", "speed multiplier for near_sheep = slow", Limits::unit());
   }
@@ -175,20 +175,20 @@ struct ShepherdParams {
 
   template <class V>
   void describe(V& v) {
-    v.field("speed", speed, "m/s", "cruising speed", Limits::positive());
-    v.field("offset", offset, "m", "distance behind the flock's enclosing circle", Limits::nonNegative());
-    v.field("goal_tolerance", goal_tolerance, "m", "distance at which a target counts as reached", Limits::positive());
+    v.field("speed", speed, "m/s", "cruising speed", Limits::positiveUpTo(1e6));
+    v.field("offset", offset, "m", "distance behind the flock's enclosing circle", Limits::lengthOrZero());
+    v.field("goal_tolerance", goal_tolerance, "m", "distance at which a target counts as reached", Limits::length());
     v.field("goto_goal", goto_goal, "", "goto: drive to the goal centre (false: to target)");
-    v.field("target", target, "m", "goto: target point when goto_goal is false");
+    v.field("target", target, "m", "goto: target point when goto_goal is false", Limits::coordinate());
     v.field("policy", policy, "", "herd: nearest | largest | farthest-from-goal");
     v.field("formation", formation, "", "herd: line | arc (several shepherds on one flock)");
     v.field("arc_span", arc_span, "rad", "herd: angle spanned by the arc formation", Limits::range(0, 6.283185307179586));
-    v.field("formed_tolerance", formed_tolerance, "m", "herd: distance to its slot at which a shepherd is in place", Limits::positive());
-    v.field("push", push, "m", "herd: how far the formation advances toward the flock once formed", Limits::nonNegative());
-    v.field("clearance", clearance, "m", "herd: approach paths keep this far outside the flock's circle", Limits::nonNegative());
-    v.field("waypoint_tolerance", waypoint_tolerance, "m", "distance at which a path waypoint counts as passed", Limits::positive());
-    v.field("replan_distance", replan_distance, "m", "replan when the target moved this far", Limits::positive());
-    v.field("flock_margin", flock_margin, "m", "herd: extra clearance of a flock's route from obstacles", Limits::nonNegative());
+    v.field("formed_tolerance", formed_tolerance, "m", "herd: distance to its slot at which a shepherd is in place", Limits::length());
+    v.field("push", push, "m", "herd: how far the formation advances toward the flock once formed", Limits::lengthOrZero());
+    v.field("clearance", clearance, "m", "herd: approach paths keep this far outside the flock's circle", Limits::lengthOrZero());
+    v.field("waypoint_tolerance", waypoint_tolerance, "m", "distance at which a path waypoint counts as passed", Limits::length());
+    v.field("replan_distance", replan_distance, "m", "replan when the target moved this far", Limits::length());
+    v.field("flock_margin", flock_margin, "m", "herd: extra clearance of a flock's route from obstacles", Limits::lengthOrZero());
     v.field("minor_fraction", minor_fraction, "", "herd: flocks smaller than this fraction of the largest get shepherds last", Limits::unit());
     v.field("explore", explore, "", "herd: with no undelivered flock in view, visit a lattice of lookout points covering the arena (false: wait)");
     v.section("strombom", strombom, "Stromboem single-shepherd heuristic");

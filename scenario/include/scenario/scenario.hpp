@@ -42,10 +42,10 @@ struct ObstacleConfig {
   template <class V>
   void describe(V& v) {
     v.field("type", type, "", "rectangle | circle | polygon");
-    v.field("centre", centre, "m", "centre (rectangle, circle)");
-    v.field("size", size, "m", "width and height (rectangle)", Limits::positive());
-    v.field("angle", angle, "rad", "rotation (rectangle)");
-    v.field("radius", radius, "m", "radius (circle)", Limits::positive());
+    v.field("centre", centre, "m", "centre (rectangle, circle)", Limits::coordinate());
+    v.field("size", size, "m", "width and height (rectangle)", Limits::length());
+    v.field("angle", angle, "rad", "rotation (rectangle)", Limits::range(-1e4, 1e4));
+    v.field("radius", radius, "m", "radius (circle)", Limits::length());
     v.list("points", points, "convex polygon vertices, 3..8 (polygon)");
   }
 };
@@ -60,8 +60,8 @@ struct MapConfig {
   template <class V>
   void describe(V& v) {
     v.field("image", image, "", "PNG floor plan, relative to the scenario file (empty: none)");
-    v.field("metres_per_pixel", metres_per_pixel, "m", "pixel size", Limits::positive());
-    v.field("origin", origin, "m", "world position of the image's bottom-left corner");
+    v.field("metres_per_pixel", metres_per_pixel, "m", "pixel size", Limits::range(1e-4, 1e3));
+    v.field("origin", origin, "m", "world position of the image's bottom-left corner", Limits::coordinate());
     v.field("threshold", threshold, "", "grey level below which a pixel is an obstacle", Limits::range(1, 256));
   }
 };
@@ -79,10 +79,10 @@ struct WorldConfig {
 
   template <class V>
   void describe(V& v) {
-    v.field("size", size, "m", "arena width and height", Limits::positive());
+    v.field("size", size, "m", "arena width and height", Limits::positiveUpTo(1e6));
     v.field("walls", walls, "", "solid walls around the arena");
-    v.field("physics_hz", physics_hz, "Hz", "physics step rate", Limits::positive());
-    v.field("control_hz", control_hz, "Hz", "control rate (physics_hz must be a multiple)", Limits::positive());
+    v.field("physics_hz", physics_hz, "Hz", "physics step rate", Limits::range(1e-3, 1e6));
+    v.field("control_hz", control_hz, "Hz", "control rate (physics_hz must be a multiple)", Limits::range(1e-3, 1e6));
     v.field("velocity_iterations", velocity_iterations, "", "Box2D velocity iterations", Limits::range(1, 100));
     v.field("position_iterations", position_iterations, "", "Box2D position iterations", Limits::range(1, 100));
     v.list("obstacles", obstacles, "static obstacles");
@@ -115,9 +115,9 @@ struct GoalConfig {
   template <class V>
   void describe(V& v) {
     v.field("shape", shape, "", "circle | rectangle");
-    v.field("centre", centre, "m", "centre of the goal region");
-    v.field("radius", radius, "m", "radius (circle)", Limits::positive());
-    v.field("size", size, "m", "width and height (rectangle)", Limits::positive());
+    v.field("centre", centre, "m", "centre of the goal region", Limits::coordinate());
+    v.field("radius", radius, "m", "radius (circle)", Limits::length());
+    v.field("size", size, "m", "width and height (rectangle)", Limits::length());
     v.field("test", test, "", "all_inside (run.goal_fraction of the sheep inside the region) | gcm_within (the sheep's centre of mass inside it)");
   }
 };
@@ -138,11 +138,11 @@ struct RobotConfig {
   template <class V>
   void describe(V& v) {
     v.field("kinematics", kinematics, "", "differential (drives along its heading, turns with its wheels) | holonomic (moves at the commanded velocity each tick, heading following the motion; wheel_base and max_wheel_accel unused)");
-    v.field("radius", radius, "m", "circular footprint radius", Limits::positive());
-    v.field("wheel_base", wheel_base, "m", "distance between the wheels", Limits::positive());
-    v.field("max_wheel_speed", max_wheel_speed, "m/s", "wheel speed limit (holonomic: speed limit)", Limits::positive());
-    v.field("max_wheel_accel", max_wheel_accel, "m/s^2", "wheel acceleration limit", Limits::positive());
-    v.field("density", density, "kg/m^2", "body density", Limits::positive());
+    v.field("radius", radius, "m", "circular footprint radius", Limits::range(1e-3, 1e3));
+    v.field("wheel_base", wheel_base, "m", "distance between the wheels", Limits::range(1e-3, 1e3));
+    v.field("max_wheel_speed", max_wheel_speed, "m/s", "wheel speed limit (holonomic: speed limit)", Limits::positiveUpTo(1e6));
+    v.field("max_wheel_accel", max_wheel_accel, "m/s^2", "wheel acceleration limit", Limits::positiveUpTo(1e9));
+    v.field("density", density, "kg/m^2", "body density", Limits::range(1e-6, 1e9));
   }
 };
 
@@ -157,8 +157,8 @@ struct RangerConfig {
   void describe(V& v) {
     v.field("rays", rays, "", "number of rays (0: no ranger)", Limits::range(0, 360));
     v.field("fov", fov, "rad", "field of view", Limits::range(0, 6.283185307179586));
-    v.field("max_range", max_range, "m", "maximum range", Limits::positive());
-    v.field("noise", noise, "m", "std. dev. of Gaussian range noise", Limits::nonNegative());
+    v.field("max_range", max_range, "m", "maximum range", Limits::length());
+    v.field("noise", noise, "m", "std. dev. of Gaussian range noise", Limits::lengthOrZero());
   }
 };
 
@@ -176,8 +176,8 @@ struct ClusterConfig {
 
   template <class V>
   void describe(V& v) {
-    v.field("centre", centre, "m", "cluster centre");
-    v.field("spread", spread, "m", "std. dev. of positions", Limits::nonNegative());
+    v.field("centre", centre, "m", "cluster centre", Limits::coordinate());
+    v.field("spread", spread, "m", "std. dev. of positions", Limits::lengthOrZero());
     v.field("count", count, "", "sheep in this cluster", Limits::range(0, 1e7));
   }
 };
@@ -193,8 +193,8 @@ struct PlacementConfig {
   template <class V>
   void describe(V& v) {
     v.field("type", type, "", "uniform | clusters | list");
-    v.field("min", min, "m", "uniform region lower corner");
-    v.field("max", max, "m", "uniform region upper corner");
+    v.field("min", min, "m", "uniform region lower corner", Limits::coordinate());
+    v.field("max", max, "m", "uniform region upper corner", Limits::coordinate());
     v.list("clusters", clusters, "clusters (counts add up to sheep.count)");
     v.list("positions", positions, "explicit positions (one per sheep)");
   }
@@ -247,8 +247,8 @@ struct ShepherdConfig {
   void describe(V& v) {
     v.field("count", count, "", "number of shepherds", Limits::range(0, 1e5));
     v.list("start", start, "start poses [x, y, theta]");
-    v.field("vision_radius", vision_radius, "m", "vision radius", Limits::positive());
-    v.field("vision_noise", vision_noise, "m", "std. dev. of observed position noise", Limits::nonNegative());
+    v.field("vision_radius", vision_radius, "m", "vision radius", Limits::length());
+    v.field("vision_noise", vision_noise, "m", "std. dev. of observed position noise", Limits::lengthOrZero());
     v.field("occlusion", occlusion, "", "obstacles block line of sight");
     v.field("view", view, "", "individual | shared");
     v.section("robot", robot, "body and drive");
@@ -273,12 +273,12 @@ struct FlockidConfig {
   template <class V>
   void describe(V& v) {
     v.field("method", method, "", flockid::methodChoices());
-    v.field("comm_range", comm_range, "m", "sheep communication range", Limits::positive());
-    v.field("cell_size", cell_size, "m", "grid cell size (0: comm_range)", Limits::nonNegative());
+    v.field("comm_range", comm_range, "m", "sheep communication range", Limits::length());
+    v.field("cell_size", cell_size, "m", "grid cell size (0: comm_range)", Limits::lengthOrZero());
     v.field("connectivity", connectivity, "", "4 or 8", Limits::range(4, 8));
     v.field("algorithm", algorithm, "", "grid method scan: run-scan | two-pass (same labels)");
     v.field("every", every, "", "label every k control ticks", Limits::range(1, 1e6));
-    v.field("compact_factor", compact_factor, "", "compact-area radius factor (1: Lien et al.)", Limits::positive());
+    v.field("compact_factor", compact_factor, "", "compact-area radius factor (1: Lien et al.)", Limits::positiveUpTo(1e6));
   }
 };
 
@@ -290,7 +290,7 @@ struct RunConfig {
 
   template <class V>
   void describe(V& v) {
-    v.field("time_limit", time_limit, "s", "simulated time limit", Limits::positive());
+    v.field("time_limit", time_limit, "s", "simulated time limit", Limits::positiveUpTo(1e9));
     v.field("goal_fraction", goal_fraction, "", "fraction of sheep in the goal that ends the run (goal.test all_inside)", Limits::unit());
     v.field("seed", seed, "", "seed of every random draw");
   }
