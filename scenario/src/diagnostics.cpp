@@ -21,9 +21,10 @@ const std::string* ScenarioLocator::overrideFor(const std::string& path) const {
   return nullptr;
 }
 
-bool ScenarioLocator::written(const std::string& path) const {
-  return positions_.count(path) != 0 || overrideFor(path) != nullptr;
-}
+// The overrides are merged into the tree before it is read, so every key they write is
+// remembered like a file's; a key merely under an overridden one (a circle obstacle's `size`
+// under `--set world.obstacles=[...]`) is not written.
+bool ScenarioLocator::written(const std::string& path) const { return positions_.count(path) != 0; }
 
 ScenarioIssue ScenarioLocator::locate(const std::string& key, std::string message) const {
   ScenarioIssue issue;

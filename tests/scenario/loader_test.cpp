@@ -489,3 +489,16 @@ TEST(ScenarioLocator, LocatesWorldErrorsAtTheirKey) {
 }
 
 }  // namespace
+
+// Keys under an overridden list are written only where the override writes them: a circle
+// given with --set has no 'size', 'angle' or 'points' to complain about.
+TEST(ScenarioLoader, ObstacleListFromSetIsCheckedOnlyForTheKeysItWrites) {
+  const sim::Scenario s = load("", {"world.obstacles=[{type: circle, centre: [15, 5], radius: 1}]"});
+  ASSERT_EQ(s.world.obstacles.size(), 1u);
+  EXPECT_EQ(s.world.obstacles[0].type, sim::ObstacleShape::Circle);
+  EXPECT_EQ(s.world.obstacles[0].radius, 1.0);
+  // A key that does not apply is still an error when the override writes it.
+  EXPECT_EQ(single("", {"world.obstacles=[{type: circle, centre: [15, 5], radius: 1, size: [2, 2]}]"}),
+            "--set world.obstacles=[{type: circle, centre: [15, 5], radius: 1, size: [2, 2]}]: world.obstacles[0].size: "
+            "'size' does not apply to a circle obstacle");
+}
